@@ -1,0 +1,5 @@
+add_subdirectory(runner)
+if(WAKE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,5 @@
+# Google Benchmark programs; run them from the build tree (see README, Performance).
+
+add_executable(bench_biot_savart bench_biot_savart.cpp)
+target_link_libraries(bench_biot_savart PRIVATE benchmark::benchmark wake_vortex)
+wake_set_warnings(bench_biot_savart)

@@ -1,0 +1,55 @@
+// The runner's output file (HDF5, readable by h5py; ParaView opens it through the XDMF sidecar).
+//
+// Layout (N liquid particles in a frame, B boundary particles, S steps, K pipeline stages):
+//   /                      attrs: format, code_version, build_type, build_flags, compiler,
+//                          variant, scene_name, scene_file, threads, seed, command_line,
+//                          status ("running", "completed", "fault", "interrupted"), message
+//   /parameters            attr scene_json: every scene value used, defaults included
+//   /pipeline              attrs stage_names, stage_columns (K strings each)
+//   /boundary/positions    (B, 3) m        /boundary/normals (B, 3)   /boundary/volume (B,) m^3
+//   /boundary/body         (B,) int        written once (static boundaries)
+//   /frames/NNNNNN/        attrs time (s), step; datasets id (N,), positions (N, 3) m,
+//                          velocities (N, 3) m/s, density (N,) kg/m^3, pressure (N,) Pa,
+//                          rows sorted by particle id
+//   /steps/<column>        (S,) one row per step: step, time, dt, sph_solver_ms,
+//                          collision_detection_ms, turbulent_wake_synthesis_ms,
+//                          surface_tension_ms, total_ms, output_ms, liquid_count, max_speed,
+//                          max_density_ratio, dt_cfl, dt_force; /steps/stage_ms (S, K)
+// Every frame is followed by a flush of the file, so a run that dies keeps the frames and step
+// rows written before it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runner/step_record.h"
+
+namespace wake {
+
+class Simulation;
+struct SimulationState;
+
+class Hdf5Output {
+ public:
+  // Creates (truncates) `path` and writes metadata, parameters and the static boundary.
+  Hdf5Output(const std::string& path, const Simulation& sim, const std::string& command_line);
+  ~Hdf5Output();
+  Hdf5Output(const Hdf5Output&) = delete;
+  Hdf5Output& operator=(const Hdf5Output&) = delete;
+
+  void writeFrame(const SimulationState& state);  // then flushes
+  void appendStep(const StepRecord& record);      // buffered until the next flush
+  void flush();
+  // Final status and message (e.g. the fault diagnostic), then flush.
+  void setStatus(const std::string& status, const std::string& message);
+
+  int frameCount() const;
+  const std::string& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wake

@@ -1,0 +1,188 @@
+#include "runner/json_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "runner/scene_error.h"
+
+namespace wake {
+namespace {
+
+std::string formatBound(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string typeName(const nlohmann::json& v) { return v.type_name(); }
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (min_open ? !(v > min) : !(v >= min)) return false;
+  if (max_open ? !(v < max) : !(v <= max)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  return (min_open ? "(" : "[") + formatBound(min) + ", " + formatBound(max) + (max_open ? ")" : "]");
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+JsonReader::JsonReader(const nlohmann::json& object, std::string path, std::string file,
+                       nlohmann::json& resolved)
+    : object_(object), path_(std::move(path)), file_(std::move(file)), resolved_(&resolved) {
+  if (!object_.is_object())
+    fail("", std::string("must be an object, got ") + typeName(object_));
+  if (!resolved_->is_object()) *resolved_ = nlohmann::json::object();
+}
+
+void JsonReader::fail(const std::string& key, const std::string& problem) const {
+  throw SceneError(file_, key.empty() ? (path_.empty() ? "<top>" : path_) : keyPath(key), problem);
+}
+
+const nlohmann::json* JsonReader::lookup(const std::string& key) {
+  known_.push_back(key);
+  auto it = object_.find(key);
+  return it == object_.end() ? nullptr : &*it;
+}
+
+double JsonReader::number(const std::string& key, double fallback, Range range) {
+  const nlohmann::json* v = lookup(key);
+  double value = fallback;
+  if (v) {
+    if (!v->is_number()) fail(key, "must be a number in " + range.describe() + ", got " + typeName(*v));
+    value = v->get<double>();
+  }
+  if (!range.contains(value))
+    fail(key, "must be in " + range.describe() + ", got " + formatBound(value));
+  (*resolved_)[key] = value;
+  return value;
+}
+
+double JsonReader::requiredNumber(const std::string& key, Range range) {
+  if (!object_.contains(key)) fail(key, "is required (a number in " + range.describe() + ")");
+  return number(key, 0.0, range);
+}
+
+long long JsonReader::integer(const std::string& key, long long fallback, Range range) {
+  const nlohmann::json* v = lookup(key);
+  long long value = fallback;
+  if (v) {
+    if (!v->is_number_integer())
+      fail(key, "must be an integer in " + range.describe() + ", got " + v->dump());
+    value = v->get<long long>();
+  }
+  if (!range.contains(static_cast<double>(value)))
+    fail(key, "must be an integer in " + range.describe() + ", got " + std::to_string(value));
+  (*resolved_)[key] = value;
+  return value;
+}
+
+bool JsonReader::boolean(const std::string& key, bool fallback) {
+  const nlohmann::json* v = lookup(key);
+  bool value = fallback;
+  if (v) {
+    if (!v->is_boolean()) fail(key, "must be true or false, got " + v->dump());
+    value = v->get<bool>();
+  }
+  (*resolved_)[key] = value;
+  return value;
+}
+
+std::string JsonReader::string(const std::string& key, const std::string& fallback) {
+  const nlohmann::json* v = lookup(key);
+  std::string value = fallback;
+  if (v) {
+    if (!v->is_string()) fail(key, "must be a string, got " + typeName(*v));
+    value = v->get<std::string>();
+  }
+  (*resolved_)[key] = value;
+  return value;
+}
+
+std::string JsonReader::choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& allowed) {
+  std::string value = string(key, fallback);
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+    fail(key, "must be one of " + list + ", got \"" + value + "\"");
+  }
+  return value;
+}
+
+Vec3 JsonReader::vec3(const std::string& key, const Vec3& fallback) {
+  const nlohmann::json* v = lookup(key);
+  Vec3 value = fallback;
+  if (v) {
+    const bool ok = v->is_array() && v->size() == 3 &&
+                    std::all_of(v->begin(), v->end(), [](const auto& e) { return e.is_number(); });
+    if (!ok) fail(key, "must be an array of 3 numbers, got " + v->dump());
+    value = {(*v)[0].get<double>(), (*v)[1].get<double>(), (*v)[2].get<double>()};
+    if (!isFinite(value)) fail(key, "must be finite, got " + v->dump());
+  }
+  (*resolved_)[key] = {value.x, value.y, value.z};
+  return value;
+}
+
+Vec3 JsonReader::requiredVec3(const std::string& key) {
+  if (!object_.contains(key)) fail(key, "is required (an array of 3 numbers)");
+  return vec3(key, {});
+}
+
+JsonReader JsonReader::child(const std::string& key) {
+  static const nlohmann::json kEmpty = nlohmann::json::object();
+  const nlohmann::json* v = lookup(key);
+  if (v && !v->is_object()) fail(key, "must be an object, got " + typeName(*v));
+  (*resolved_)[key] = nlohmann::json::object();
+  return JsonReader(v ? *v : kEmpty, keyPath(key), file_, (*resolved_)[key]);
+}
+
+std::vector<JsonReader> JsonReader::childArray(const std::string& key) {
+  const nlohmann::json* v = lookup(key);
+  std::vector<JsonReader> out;
+  if (!v) return out;
+  if (!v->is_array()) fail(key, "must be an array of objects, got " + typeName(*v));
+  // Sized before taking element addresses: the array must not reallocate afterwards.
+  nlohmann::json& slots = (*resolved_)[key] = nlohmann::json::array();
+  for (std::size_t i = 0; i < v->size(); ++i) slots.push_back(nlohmann::json::object());
+  for (std::size_t i = 0; i < v->size(); ++i)
+    out.emplace_back((*v)[i], keyPath(key) + "[" + std::to_string(i) + "]", file_, slots[i]);
+  return out;
+}
+
+void JsonReader::rejectUnknownKeys() const {
+  for (auto it = object_.begin(); it != object_.end(); ++it) {
+    if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
+    std::string best;
+    std::size_t best_distance = 4;  // suggest only plausible misspellings
+    for (const std::string& k : known_) {
+      const std::size_t d = editDistance(it.key(), k);
+      if (d < best_distance) best_distance = d, best = k;
+    }
+    std::string known;
+    for (const std::string& k : known_) known += (known.empty() ? "" : ", ") + k;
+    fail(it.key(), "is not a known key" + (best.empty() ? "" : " (did you mean '" + best + "'?)") +
+                       "; known keys here: " + known);
+  }
+}
+
+}  // namespace wake

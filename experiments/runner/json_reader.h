@@ -1,0 +1,72 @@
+// Strict reading of one JSON object of a scene file: every key read is checked for type and
+// range, every key never read is an error (with the closest known key as a suggestion), and the
+// values actually used, defaults included, are collected so the output can record them all.
+#pragma once
+
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace wake {
+
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;  // true: min itself is not allowed
+  bool max_open = false;
+
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, true}; }
+  static Range nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, true}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  bool contains(double v) const;
+  std::string describe() const;  // e.g. "(0, inf)"
+};
+
+// Edit distance, for "did you mean" suggestions.
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+class JsonReader {
+ public:
+  // `object` and `resolved` must outlive the reader. `path` is the dotted key of the object
+  // ("" at the top); the values used are written into `resolved` under the same keys.
+  JsonReader(const nlohmann::json& object, std::string path, std::string file,
+             nlohmann::json& resolved);
+
+  double number(const std::string& key, double fallback, Range range = {});
+  double requiredNumber(const std::string& key, Range range = {});
+  long long integer(const std::string& key, long long fallback, Range range = {});
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  Vec3 vec3(const std::string& key, const Vec3& fallback);
+  Vec3 requiredVec3(const std::string& key);
+
+  bool has(const std::string& key) const { return object_.contains(key); }
+  // Marks key as known and returns its sub-object (or an empty object if absent).
+  JsonReader child(const std::string& key);
+  // Marks key as known and returns the array (empty if absent); each element is an object.
+  std::vector<JsonReader> childArray(const std::string& key);
+
+  // Throws SceneError on the first key that was never asked for.
+  void rejectUnknownKeys() const;
+
+
+  std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
+  const std::string& file() const { return file_; }
+
+ private:
+  const nlohmann::json* lookup(const std::string& key);
+
+  const nlohmann::json& object_;
+  std::string path_;
+  std::string file_;
+  std::vector<std::string> known_;
+  nlohmann::json* resolved_;
+};
+
+}  // namespace wake

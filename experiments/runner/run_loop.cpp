@@ -1,0 +1,91 @@
+#include "runner/run_loop.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/fault_check.h"
+#include "runner/progress_line.h"
+#include "sph/time_step_control.h"
+
+namespace wake {
+namespace {
+
+StepRecord recordOf(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  const StepTimes& t = sim.lastTimes();
+  StepRecord r;
+  r.step = s.step;
+  r.time = s.time;
+  r.dt = s.dt;
+  r.column_ms = t.column_ms;
+  r.total_ms = t.total_ms;
+  r.stage_ms = t.stage_ms;
+  r.liquid_count = s.fluid.size();
+  r.max_speed = s.stats.max_speed;
+  r.max_density_ratio = s.stats.max_density_ratio;
+  r.dt_cfl = s.stats.dt_cfl;
+  r.dt_force = s.stats.dt_force;
+  return r;
+}
+
+bool finished(const SimulationState& s, const RunLimits& limits) {
+  if (limits.steps > 0) return s.step >= limits.steps;
+  // A step may land a hair before end_time through rounding: accept 1e-9 s of slack.
+  return s.time >= limits.end_time - 1e-9;
+}
+
+}  // namespace
+
+std::string statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted: return "completed";
+    case RunStatus::kFault: return "fault";
+    case RunStatus::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limits,
+                        const std::atomic<bool>* stop_requested) {
+  using Clock = std::chrono::steady_clock;
+  SimulationState& state = sim.state();
+  ProgressLine progress(stderr, limits.progress, limits.steps, limits.end_time);
+  RunResult result;
+  const std::int64_t first_step = state.step;
+  if (out.frameCount() == 0) out.writeFrame(state);
+  double next_output = state.time + limits.output_interval;
+  while (!finished(state, limits)) {
+    if (stop_requested && stop_requested->load()) {
+      result.status = RunStatus::kInterrupted;
+      result.message = "stopped by a signal at step " + std::to_string(state.step);
+      out.writeFrame(state);  // the current state is good: keep it
+      break;
+    }
+    try {
+      sim.step();
+    } catch (const SimulationFault& e) {
+      result.status = RunStatus::kFault;
+      result.message = e.what();
+    } catch (const TimeStepViolation& e) {
+      result.status = RunStatus::kFault;
+      result.message = e.what();
+    }
+    if (result.status == RunStatus::kFault) break;  // the last good frame stays the last frame
+    StepRecord record = recordOf(sim);
+    if (state.time >= next_output - 1e-12 || finished(state, limits)) {
+      const auto t0 = Clock::now();
+      out.writeFrame(state);
+      record.output_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      while (next_output <= state.time + 1e-12) next_output += limits.output_interval;
+    }
+    out.appendStep(record);
+    progress.update(state.step, state.time, record.total_ms);
+  }
+  progress.finish();
+  result.steps = state.step - first_step;
+  result.frames = out.frameCount();
+  out.setStatus(statusName(result.status), result.message);
+  return result;
+}
+
+}  // namespace wake

@@ -1,0 +1,66 @@
+// A scene as read from its JSON file: geometry, parameters, output cadence. All lengths in m,
+// times in s, velocities in m/s. `resolved` holds every value used, defaults included, and is
+// written verbatim to the output's metadata.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/fault_check.h"
+#include "core/simulation_state.h"
+#include "core/sph_parameters.h"
+#include "core/vec3.h"
+
+namespace wake {
+
+// A box of liquid filled on a cubic lattice of the scene's spacing, first layer half a spacing
+// inside each face.
+struct LiquidBlock {
+  Vec3 min, max;
+  Vec3 velocity;             // initial velocity, m/s
+  bool hydrostatic = false;  // start compressed by its own weight (gravity along -z)
+};
+
+// A rectangular tank whose inner faces are the box [min, max]: walls of `wall_layers` layers of
+// boundary particles at the scene's spacing, the first half a spacing behind each face.
+// open_top leaves the top face without boundary particles.
+struct Tank {
+  Vec3 min, max;
+  int wall_layers = 2;
+  bool open_top = true;
+  // false (default): wall volumes V_b = s^3, exact for a lattice wall of >= 2 layers;
+  // true: Akinci's 1 / sum_k W_bk (see BoundaryParticles::known_volume).
+  bool akinci_volumes = false;
+};
+
+struct SceneConfig {
+  std::string file;  // the path it was read from ("" for an in-memory scene)
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  std::string default_variant = "wcsph";
+
+  SphParameters sph;
+  TimeStepParameters time_step;
+  FaultLimits fault_limits;
+  int resort_interval = 20;
+
+  Tank tank;
+  Domain domain;  // liquid must stay inside: the tank's inner box, extended by the headroom
+  std::vector<LiquidBlock> liquid_blocks;
+
+  double end_time = 1.0;         // s, default run length
+  double output_interval = 0.02; // s of simulated time between frames
+
+  nlohmann::json resolved;
+};
+
+// Reads and validates a scene file; throws SceneError naming the file, the key and the allowed
+// range on any problem (unknown key, wrong type, value out of range, inconsistent geometry).
+SceneConfig loadSceneFile(const std::string& path);
+// Same for a JSON document already in memory; `origin` names it in error messages.
+SceneConfig parseScene(const nlohmann::json& document, const std::string& origin);
+
+}  // namespace wake

@@ -1,0 +1,122 @@
+#include <fstream>
+#include <sstream>
+
+#include "runner/json_reader.h"
+#include "runner/scene_config.h"
+#include "runner/scene_error.h"
+
+namespace wake {
+namespace {
+
+void readFluid(JsonReader r, SphParameters& p) {
+  p.rest_density = r.number("rest_density", p.rest_density, Range::positive());
+  p.gravity = r.vec3("gravity", p.gravity);
+  p.speed_of_sound = r.number("speed_of_sound", p.speed_of_sound, Range::positive());
+  p.tait_exponent = r.number("tait_exponent", p.tait_exponent, Range::closed(1.0, 10.0));
+  p.viscosity_alpha = r.number("viscosity_alpha", p.viscosity_alpha, Range::closed(0.0, 10.0));
+  p.boundary_viscosity_alpha =
+      r.number("boundary_viscosity_alpha", p.boundary_viscosity_alpha, Range::closed(0.0, 10.0));
+  p.clamp_negative_pressure = r.boolean("clamp_negative_pressure", p.clamp_negative_pressure);
+  p.dynamic_viscosity = r.number("dynamic_viscosity", p.dynamic_viscosity, Range::positive());
+  r.rejectUnknownKeys();
+}
+
+void readDiscretisation(JsonReader r, SceneConfig& s) {
+  s.sph.support_radius = r.requiredNumber("support_radius", Range::positive());
+  s.sph.spacing = r.number("spacing", 0.5 * s.sph.support_radius,
+                           {0.0, s.sph.support_radius, true, true});
+  s.resort_interval =
+      static_cast<int>(r.integer("resort_interval", s.resort_interval, Range::closed(0, 1e6)));
+  r.rejectUnknownKeys();
+}
+
+void readTime(JsonReader r, SceneConfig& s) {
+  TimeStepParameters& t = s.time_step;
+  t.adaptive = r.choice("mode", "adaptive", {"adaptive", "fixed"}) == "adaptive";
+  t.fixed_dt = r.number("dt", t.fixed_dt, Range::positive());
+  t.cfl = r.number("cfl", t.cfl, {0.0, 1.0, true, false});
+  t.force_factor = r.number("force_factor", t.force_factor, {0.0, 1.0, true, false});
+  t.max_dt = r.number("max_dt", t.max_dt, Range::positive());
+  s.end_time = r.number("end_time", s.end_time, Range::positive());
+  s.output_interval = r.number("output_interval", s.output_interval, Range::positive());
+  r.rejectUnknownKeys();
+}
+
+void readFaults(JsonReader r, FaultLimits& f) {
+  f.max_density_ratio = r.number("max_density_ratio", f.max_density_ratio, {1.0, 100.0, true, false});
+  f.max_speed = r.number("max_speed", f.max_speed, Range::nonNegative());
+  r.rejectUnknownKeys();
+}
+
+void requireOrdered(const JsonReader& r, const std::string& key, const Vec3& lo, const Vec3& hi) {
+  for (int a = 0; a < 3; ++a)
+    if (!(hi[a] > lo[a]))
+      r.fail(key, "max must exceed min on every axis (axis " + std::to_string(a) + ": " +
+                      std::to_string(lo[a]) + " >= " + std::to_string(hi[a]) + ")");
+}
+
+void readTank(JsonReader r, SceneConfig& s) {
+  s.tank.min = r.requiredVec3("min");
+  s.tank.max = r.requiredVec3("max");
+  requireOrdered(r, "max", s.tank.min, s.tank.max);
+  s.tank.wall_layers = static_cast<int>(r.integer("wall_layers", s.tank.wall_layers, Range::closed(1, 5)));
+  s.tank.open_top = r.boolean("open_top", s.tank.open_top);
+  s.tank.akinci_volumes =
+      r.choice("wall_volume", "lattice", {"lattice", "akinci"}) == "akinci";
+  const double headroom = r.number("headroom", 0.0, Range::nonNegative());
+  r.rejectUnknownKeys();
+  // Liquid may sit inside the walls' thickness (a shallow penetration is not an escape) and up to
+  // `headroom` above the tank top.
+  const double wall = s.tank.wall_layers * s.sph.spacing;
+  s.domain = {s.tank.min - Vec3{wall, wall, wall},
+              s.tank.max + Vec3{wall, wall, s.tank.open_top ? headroom : wall + headroom}};
+}
+
+void readLiquidBlocks(JsonReader& top, SceneConfig& s) {
+  std::vector<JsonReader> blocks = top.childArray("liquid_blocks");
+  if (blocks.empty()) top.fail("liquid_blocks", "is required: a non-empty array of {min, max}");
+  for (JsonReader& r : blocks) {
+    LiquidBlock b{r.requiredVec3("min"), r.requiredVec3("max"), r.vec3("velocity", {}),
+                  r.boolean("hydrostatic", false)};
+    requireOrdered(r, "max", b.min, b.max);
+    for (int a = 0; a < 3; ++a)
+      if (b.min[a] < s.tank.min[a] || b.max[a] > s.tank.max[a])
+        r.fail("min", "the block must lie inside the tank's inner box");
+    r.rejectUnknownKeys();
+    s.liquid_blocks.push_back(b);
+  }
+}
+
+}  // namespace
+
+SceneConfig parseScene(const nlohmann::json& document, const std::string& origin) {
+  SceneConfig s;
+  s.file = origin;
+  JsonReader top(document, "", origin, s.resolved);
+  s.name = top.string("name", "unnamed");
+  s.description = top.string("description", "");
+  s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, Range::closed(0, 9.0e15)));
+  s.default_variant = top.string("variant", s.default_variant);
+  readFluid(top.child("fluid"), s.sph);
+  readDiscretisation(top.child("discretisation"), s);
+  readTime(top.child("time"), s);
+  readFaults(top.child("faults"), s.fault_limits);
+  readTank(top.child("tank"), s);
+  readLiquidBlocks(top, s);
+  top.rejectUnknownKeys();
+  return s;
+}
+
+SceneConfig loadSceneFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path, "<file>", "cannot be opened for reading");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError(path, "<file>", std::string("is not valid JSON: ") + e.what());
+  }
+  return parseScene(doc, path);
+}
+
+}  // namespace wake

@@ -1,0 +1,179 @@
+// wake-run: runs one scene with one solver variant and writes HDF5 + XDMF output.
+// Exit codes: 0 completed, 1 stopped by a detected fault, 2 bad input, 130 interrupted.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "runner/hdf5_output.h"
+#include "runner/run_loop.h"
+#include "runner/scene_config.h"
+#include "runner/scene_error.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+
+namespace {
+
+// The one piece of process-wide state: a signal handler can only reach a static object.
+std::atomic<bool> g_stop_requested{false};
+
+void onStopSignal(int) { g_stop_requested.store(true); }
+
+constexpr const char* kUsage = R"(usage: wake-run SCENE.json [options]
+       wake-run --list-variants
+
+Runs one scene with one solver variant and writes the results to HDF5 (+ an XDMF sidecar
+for ParaView next to it).
+
+options:
+  --variant NAME         solver variant (default: the scene's "variant", else wcsph);
+                         see --list-variants
+  --steps N              stop after N steps (N >= 1)
+  --time T               stop at simulated time T seconds (default: the scene's time.end_time)
+  --out PATH             output file (default: SCENE-NAME_VARIANT.h5 in the current folder)
+  --threads N            OpenMP threads (default: OpenMP's default, usually all cores)
+  --output-interval T    simulated seconds between frames (default: time.output_interval)
+  --quiet                no progress line and no summary
+  --list-variants        print the registered variant names, one per line, and exit
+  --help                 this text
+
+exit codes: 0 completed, 1 stopped by a detected fault (the output keeps every frame written
+before it and the diagnostic), 2 bad input (the message names the file, the key and the
+allowed range), 130 interrupted by SIGINT/SIGTERM (output flushed and closed).
+)";
+
+struct Options {
+  std::string scene;
+  std::optional<std::string> variant;
+  std::optional<long long> steps;
+  std::optional<double> time;
+  std::optional<double> output_interval;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+  bool list_variants = false;
+};
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::cerr << "wake-run: " << message << "\n(see wake-run --help)\n";
+  std::exit(2);
+}
+
+double parseNumber(const std::string& opt, const std::string& text, bool integer) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = integer ? static_cast<double>(std::stoll(text, &used)) : std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v > 0))
+    usageError("option " + opt + " needs a positive " + (integer ? "integer" : "number") +
+               ", got '" + text + "'");
+  return v;
+}
+
+Options parseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usageError("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      std::exit(0);
+    } else if (a == "--list-variants") {
+      o.list_variants = true;
+    } else if (a == "--variant") {
+      o.variant = value();
+    } else if (a == "--steps") {
+      o.steps = static_cast<long long>(parseNumber(a, value(), true));
+    } else if (a == "--time") {
+      o.time = parseNumber(a, value(), false);
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--threads") {
+      o.threads = static_cast<int>(parseNumber(a, value(), true));
+    } else if (a == "--output-interval") {
+      o.output_interval = parseNumber(a, value(), false);
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      usageError("unknown option '" + a + "'");
+    } else if (o.scene.empty()) {
+      o.scene = a;
+    } else {
+      usageError("only one scene file is allowed (got '" + o.scene + "' and '" + a + "')");
+    }
+  }
+  if (!o.list_variants && o.scene.empty()) usageError("no scene file given");
+  return o;
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options opt = parseOptions(argc, argv);
+  const wake::VariantRegistry registry = wake::makeDefaultRegistry();
+  if (opt.list_variants) {
+    for (const std::string& n : registry.names()) std::cout << n << "\n";
+    return 0;
+  }
+  std::optional<wake::Simulation> sim;
+  try {
+    wake::SceneConfig scene = wake::loadSceneFile(opt.scene);
+    const std::string variant = opt.variant.value_or(scene.default_variant);
+    sim.emplace(std::move(scene), variant, registry, opt.threads);
+  } catch (const wake::SceneError& e) {
+    std::cerr << "wake-run: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "wake-run: " << opt.scene << ": " << e.what() << "\n";
+    return 2;
+  }
+  const wake::SceneConfig& scene = sim->scene();
+  const std::string out_path =
+      opt.out.empty() ? scene.name + "_" + sim->variant() + ".h5" : opt.out;
+  wake::RunLimits limits;
+  limits.steps = opt.steps.value_or(0);
+  limits.end_time = opt.time.value_or(scene.end_time);
+  limits.output_interval = opt.output_interval.value_or(scene.output_interval);
+  limits.progress = !opt.quiet;
+
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  try {
+    wake::Hdf5Output out(out_path, *sim, commandLine(argc, argv));
+    if (!opt.quiet)
+      std::fprintf(stderr, "wake-run: scene %s, variant %s, %zu liquid + %zu boundary particles, %d threads -> %s\n",
+                   scene.name.c_str(), sim->variant().c_str(), sim->state().fluid.size(),
+                   sim->state().boundary.size(), sim->threads(), out_path.c_str());
+    const wake::RunResult r = wake::runSimulation(*sim, out, limits, &g_stop_requested);
+    if (!opt.quiet || r.status != wake::RunStatus::kCompleted)
+      std::fprintf(stderr, "wake-run: %s after %lld steps, t = %.6g s, %d frames%s%s\n",
+                   wake::statusName(r.status).c_str(), static_cast<long long>(r.steps),
+                   sim->state().time, r.frames, r.message.empty() ? "" : ": ",
+                   r.message.c_str());
+    switch (r.status) {
+      case wake::RunStatus::kCompleted: return 0;
+      case wake::RunStatus::kFault: return 1;
+      case wake::RunStatus::kInterrupted: return 130;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

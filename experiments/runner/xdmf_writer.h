@@ -1,0 +1,34 @@
+// XDMF 3 sidecar for the HDF5 output, so ParaView (Xdmf3 reader) opens the particles directly:
+// a temporal collection of polyvertex grids (liquid, fields per frame) plus the static boundary.
+// The whole file is rewritten after every frame, so it is valid whenever the run stops.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace wake {
+
+class XdmfWriter {
+ public:
+  // xmf_path: the sidecar to write; h5_path: the HDF5 file it refers to (by file name, so the
+  // two can be moved together).
+  XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count);
+
+  void addFrame(const std::string& group_name, double time, std::size_t liquid_count);
+
+ private:
+  struct Frame {
+    std::string group;
+    double time;
+    std::size_t count;
+  };
+  void write() const;
+
+  std::string xmf_path_;
+  std::string h5_name_;
+  std::size_t boundary_count_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace wake

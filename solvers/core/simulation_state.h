@@ -1,0 +1,72 @@
+// Everything a pipeline's stages read and write during a step. The experiment runner owns it;
+// stages get it by reference. Variant-specific state (filaments, vortex particles) is held by the
+// variant's own stages, not here.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/boundary_particles.h"
+#include "core/cubic_spline_kernel.h"
+#include "core/fault_check.h"
+#include "core/fluid_particles.h"
+#include "core/neighbour_lists.h"
+#include "core/neighbour_search.h"
+#include "core/sph_parameters.h"
+#include "core/vec3.h"
+
+namespace wake {
+
+// Axis-aligned box that liquid must stay inside; leaving it is a fault.
+struct Domain {
+  Vec3 min, max;  // m
+  bool contains(const Vec3& x) const {
+    return x.x >= min.x && x.x <= max.x && x.y >= min.y && x.y <= max.y && x.z >= min.z &&
+           x.z <= max.z;
+  }
+};
+
+// Bounds and extremes measured during a step, for the time-step control and diagnostics.
+struct StepStatistics {
+  double max_speed = 0.0;         // m/s, max |v| over liquid
+  double max_acceleration = 0.0;  // m/s^2, max |a| over liquid
+  double dt_cfl = 0.0;            // s, CFL bound of this step
+  double dt_force = 0.0;          // s, force bound of this step
+  double max_density_ratio = 0.0;  // max rho / rho0
+};
+
+struct SimulationState {
+  // `box`: where liquid may be; `grid_box`: what the neighbour grids cover (box plus walls).
+  SimulationState(const SphParameters& sph_params, const TimeStepParameters& dt_params,
+                  const Domain& box, const Domain& grid_box)
+      : sph(sph_params),
+        time_step(dt_params),
+        kernel(sph_params.support_radius),
+        domain(box),
+        fluid_grid(grid_box.min, grid_box.max, sph_params.support_radius),
+        boundary_grid(grid_box.min, grid_box.max, sph_params.support_radius) {}
+
+  SphParameters sph;
+  TimeStepParameters time_step;
+  FaultLimits fault_limits;
+  CubicSplineKernel kernel;
+  Domain domain;
+
+  FluidParticles fluid;
+  BoundaryParticles boundary;
+
+  NeighbourSearch fluid_grid;     // over fluid positions, rebuilt every step
+  NeighbourSearch boundary_grid;  // over boundary positions, rebuilt only when they move
+  NeighbourLists fluid_neighbours;     // fluid -> fluid, self included
+  NeighbourLists boundary_neighbours;  // fluid -> boundary
+  bool boundary_moved = true;          // set by obstacle motion; forces grid and volume rebuild
+
+  int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps
+  double time = 0.0;         // s
+  double dt = 0.0;           // s, the step being taken
+  std::int64_t step = 0;     // steps completed
+  StepStatistics stats;
+};
+
+}  // namespace wake

@@ -1,0 +1,11 @@
+add_library(wake_sph STATIC
+  neighbour_update.cpp
+  akinci_boundary.cpp
+  summation_density.cpp
+  tait_equation_of_state.cpp
+  pressure_viscosity_forces.cpp
+  time_step_control.cpp
+  symplectic_euler.cpp
+)
+target_link_libraries(wake_sph PUBLIC wake_core)
+wake_set_warnings(wake_sph)

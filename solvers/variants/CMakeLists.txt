@@ -1,0 +1,7 @@
+add_library(wake_variants STATIC
+  variant_registry.cpp
+  wcsph_stages.cpp
+  default_registry.cpp
+)
+target_link_libraries(wake_variants PUBLIC wake_sph)
+wake_set_warnings(wake_variants)

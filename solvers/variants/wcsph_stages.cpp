@@ -1,0 +1,38 @@
+#include "variants/wcsph_stages.h"
+
+#include "core/fault_check.h"
+#include "core/simulation_state.h"
+#include "sph/akinci_boundary.h"
+#include "sph/neighbour_update.h"
+#include "sph/pressure_viscosity_forces.h"
+#include "sph/summation_density.h"
+#include "sph/symplectic_euler.h"
+#include "sph/tait_equation_of_state.h"
+#include "sph/time_step_control.h"
+
+namespace wake {
+
+void appendSphForceStages(Pipeline& p) {
+  p.append({"neighbour search", TimingColumn::kSphSolver, updateFluidNeighbours});
+  p.append({"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
+  p.append({"density", TimingColumn::kSphSolver, computeSummationDensity});
+  p.append({"equation of state", TimingColumn::kSphSolver, computeTaitPressure});
+  p.append({"pressure and viscosity forces", TimingColumn::kSphSolver,
+            computePressureViscosityForces});
+}
+
+void appendSphIntegrationStages(Pipeline& p) {
+  p.append({"time step", TimingColumn::kSphSolver, chooseTimeStep});
+  p.append({"integration", TimingColumn::kSphSolver, integrateSymplecticEuler});
+  p.append({"fault check", TimingColumn::kSphSolver,
+            [](SimulationState& s) { checkForFaults(s, s.fault_limits); }});
+}
+
+Pipeline makeWcsphPipeline(SimulationState& /*state*/) {
+  Pipeline p;
+  appendSphForceStages(p);
+  appendSphIntegrationStages(p);
+  return p;
+}
+
+}  // namespace wake

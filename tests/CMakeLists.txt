@@ -1,0 +1,17 @@
+# wake_add_gtest(NAME SOURCES src... LIBS lib... [LABELS label...])
+# One GoogleTest executable; each TEST becomes its own CTest entry with the given labels.
+function(wake_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  wake_set_warnings(${name})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(boundary)
+add_subdirectory(vortex)
+add_subdirectory(runner)

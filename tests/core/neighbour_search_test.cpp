@@ -1,0 +1,144 @@
+// The Z-order grid search against brute force on random, clustered and out-of-box inputs, and
+// its independence of the thread count.
+#include "core/neighbour_search.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "core/morton.h"
+
+namespace wake {
+namespace {
+
+std::vector<std::vector<std::uint32_t>> bruteForce(const std::vector<Vec3>& queries,
+                                                   const std::vector<Vec3>& points, double r) {
+  std::vector<std::vector<std::uint32_t>> out(queries.size());
+  for (std::size_t q = 0; q < queries.size(); ++q)
+    for (std::size_t p = 0; p < points.size(); ++p)
+      if (squaredNorm(points[p] - queries[q]) < r * r) out[q].push_back(static_cast<std::uint32_t>(p));
+  return out;
+}
+
+void expectSameSets(const NeighbourLists& got, const std::vector<std::vector<std::uint32_t>>& want) {
+  ASSERT_EQ(got.queryCount(), want.size());
+  std::size_t pairs = 0;
+  for (std::size_t q = 0; q < want.size(); ++q) {
+    std::vector<std::uint32_t> g(got.of(q).begin(), got.of(q).end());
+    std::sort(g.begin(), g.end());
+    ASSERT_EQ(g, want[q]) << "query " << q;
+    pairs += g.size();
+  }
+  EXPECT_EQ(got.totalPairs(), pairs);
+}
+
+std::vector<Vec3> uniformPoints(std::size_t n, const Vec3& lo, const Vec3& hi, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Vec3> p(n);
+  for (Vec3& x : p)
+    for (int a = 0; a < 3; ++a) x[a] = std::uniform_real_distribution<double>(lo[a], hi[a])(rng);
+  return p;
+}
+
+TEST(MortonCode, InterleavesBits) {
+  EXPECT_EQ(mortonCode(0, 0, 0), 0u);
+  EXPECT_EQ(mortonCode(1, 0, 0), 1u);
+  EXPECT_EQ(mortonCode(0, 1, 0), 2u);
+  EXPECT_EQ(mortonCode(0, 0, 1), 4u);
+  EXPECT_EQ(mortonCode(3, 0, 0), 0b1001u);
+  EXPECT_EQ(mortonCode(7, 7, 7), 0b111111111u);
+  EXPECT_EQ(mortonCode((1u << 21) - 1, 0, 0), 0x1249249249249249ull);
+}
+
+TEST(NeighbourSearch, MatchesBruteForceOnUniformPoints) {
+  const Vec3 lo{0, 0, 0}, hi{1.0, 0.7, 0.5};
+  const std::vector<Vec3> pts = uniformPoints(4000, lo, hi, 7);
+  for (double r : {0.03, 0.08, 0.2}) {
+    NeighbourSearch grid(lo, hi, r);
+    grid.build(pts);
+    NeighbourLists lists;
+    grid.query(pts, lists);
+    expectSameSets(lists, bruteForce(pts, pts, r));
+  }
+}
+
+TEST(NeighbourSearch, MatchesBruteForceOnClusteredPointsAndDifferentQueries) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<Vec3> pts;
+  for (int c = 0; c < 5; ++c) {
+    const Vec3 centre{0.2 + 0.15 * c, 0.5, 0.3};
+    for (int k = 0; k < 600; ++k)
+      pts.push_back(centre + Vec3{n01(rng), n01(rng), n01(rng)} * (0.01 + 0.02 * c));
+  }
+  for (int k = 0; k < 50; ++k) pts.push_back({0.5, 0.5, 0.5});  // coincident points
+  const std::vector<Vec3> queries = uniformPoints(1500, {0, 0, 0}, {1, 1, 1}, 3);
+  NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.05);
+  grid.build(pts);
+  NeighbourLists lists;
+  grid.query(queries, lists);
+  expectSameSets(lists, bruteForce(queries, pts, 0.05));
+  grid.query(pts, lists);
+  expectSameSets(lists, bruteForce(pts, pts, 0.05));
+}
+
+TEST(NeighbourSearch, PointsOutsideTheBoxAreStillFound) {
+  const std::vector<Vec3> pts = uniformPoints(2000, {-0.3, -0.2, -0.1}, {1.3, 1.2, 1.4}, 5);
+  NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.1);
+  grid.build(pts);
+  NeighbourLists lists;
+  grid.query(pts, lists);
+  expectSameSets(lists, bruteForce(pts, pts, 0.1));
+}
+
+TEST(NeighbourSearch, ZOrderIsAPermutationAndAdoptingItKeepsResults) {
+  std::vector<Vec3> pts = uniformPoints(3000, {0, 0, 0}, {1, 1, 1}, 9);
+  NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.07);
+  grid.build(pts);
+  std::vector<std::uint32_t> order(grid.zOrder().begin(), grid.zOrder().end());
+  std::vector<std::uint32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
+  // Consecutive particles in Z-order are close: their mean distance is far below the mean
+  // distance of consecutive particles in the random input order.
+  auto meanStep = [&](const std::vector<Vec3>& p) {
+    double s = 0;
+    for (std::size_t k = 1; k < p.size(); ++k) s += norm(p[k] - p[k - 1]);
+    return s / static_cast<double>(p.size() - 1);
+  };
+  std::vector<Vec3> reordered(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) reordered[k] = pts[order[k]];
+  EXPECT_LT(meanStep(reordered), 0.25 * meanStep(pts));
+  grid.adoptZOrder();
+  NeighbourLists lists;
+  grid.query(reordered, lists);
+  expectSameSets(lists, bruteForce(reordered, reordered, 0.07));
+}
+
+TEST(NeighbourSearch, ResultsDoNotDependOnThreadCount) {
+  const std::vector<Vec3> pts = uniformPoints(5000, {0, 0, 0}, {1, 1, 1}, 13);
+  NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.06);
+  const int saved = omp_get_max_threads();
+  NeighbourLists one, two;
+  omp_set_num_threads(1);
+  grid.build(pts);
+  grid.query(pts, one);
+  omp_set_num_threads(2);
+  grid.build(pts);
+  grid.query(pts, two);
+  omp_set_num_threads(saved);
+  EXPECT_EQ(one.offsets, two.offsets);
+  EXPECT_EQ(one.indices, two.indices);
+}
+
+TEST(NeighbourSearch, RejectsBadGeometry) {
+  EXPECT_THROW(NeighbourSearch({0, 0, 0}, {1, 1, 1}, 0.0), std::invalid_argument);
+  EXPECT_THROW(NeighbourSearch({0, 0, 0}, {1, 0, 1}, 0.1), std::invalid_argument);
+  EXPECT_THROW(NeighbourSearch({0, 0, 0}, {1000, 1000, 1000}, 1e-3), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wake

@@ -1,0 +1,27 @@
+set(_scene_dir ${CMAKE_SOURCE_DIR}/experiments/scenes)
+wake_add_gtest(runner_tests
+  SOURCES scene_loader_test.cpp pipeline_test.cpp hdf5_output_test.cpp
+  LIBS wake_runner)
+target_compile_definitions(runner_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
+
+# The physics checks of whole scenes against exact answers.
+wake_add_gtest(scene_physics_tests
+  SOURCES hydrostatic_tank_test.cpp dam_break_test.cpp
+  LIBS wake_runner LABELS physics)
+target_compile_definitions(scene_physics_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
+
+# The command line: variant listing, help, and exit code 2 with a named key on bad input.
+add_test(NAME wake_run_lists_variants COMMAND wake-run --list-variants)
+set_tests_properties(wake_run_lists_variants PROPERTIES PASS_REGULAR_EXPRESSION "^wcsph\n" LABELS cli)
+add_test(NAME wake_run_help COMMAND wake-run --help)
+set_tests_properties(wake_run_help PROPERTIES PASS_REGULAR_EXPRESSION "--threads N" LABELS cli)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/misspelt_scene.json
+  "{\"name\": \"x\", \"discretisation\": {\"support_radius\": 0.1, \"spacng\": 0.05},
+    \"tank\": {\"min\": [0,0,0], \"max\": [1,1,1]},
+    \"liquid_blocks\": [{\"min\": [0,0,0], \"max\": [0.5,0.5,0.5]}]}")
+add_test(NAME wake_run_bad_scene_exits_2
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:wake-run>
+          -DSCENE=${CMAKE_CURRENT_BINARY_DIR}/misspelt_scene.json
+          -DEXPECT_CODE=2 "-DEXPECT_TEXT=discretisation.spacng.*did you mean 'spacing'"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+set_tests_properties(wake_run_bad_scene_exits_2 PROPERTIES LABELS cli)

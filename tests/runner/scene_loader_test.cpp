@@ -1,0 +1,110 @@
+// Scene validation: every bad input names the file, the key and what is allowed.
+#include <gtest/gtest.h>
+
+#include "runner/json_reader.h"
+#include "runner/scene_config.h"
+#include "runner/scene_error.h"
+#include "scene_paths.h"
+
+namespace wake {
+namespace {
+
+nlohmann::json minimalScene() {
+  return nlohmann::json::parse(R"({
+    "name": "t",
+    "discretisation": {"support_radius": 0.1},
+    "tank": {"min": [0, 0, 0], "max": [1, 1, 1]},
+    "liquid_blocks": [{"min": [0, 0, 0], "max": [0.5, 0.5, 0.5]}]
+  })");
+}
+
+std::string errorOf(const nlohmann::json& doc) {
+  try {
+    parseScene(doc, "scene.json");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SceneLoader, ReadsEveryShippedScene) {
+  for (const char* name : {"hydrostatic_quick", "hydrostatic_large", "dam_break_quick", "dam_break_large"}) {
+    SceneConfig s = loadSceneFile(test::scenePath(name));
+    EXPECT_EQ(s.name, name);
+    EXPECT_LT(s.sph.spacing, s.sph.support_radius);
+  }
+}
+
+TEST(SceneLoader, DefaultsAreRecordedInTheResolvedParameters) {
+  SceneConfig s = parseScene(minimalScene(), "scene.json");
+  EXPECT_DOUBLE_EQ(s.sph.spacing, 0.05);
+  EXPECT_EQ(s.resolved["discretisation"]["spacing"], 0.05);
+  EXPECT_EQ(s.resolved["fluid"]["rest_density"], 1000.0);
+  EXPECT_EQ(s.resolved["time"]["mode"], "adaptive");
+}
+
+TEST(SceneLoader, UnknownKeySuggestsTheClosestKnownKey) {
+  nlohmann::json doc = minimalScene();
+  doc["fluid"] = {{"sped_of_sound", 20.0}};
+  const std::string e = errorOf(doc);
+  EXPECT_NE(e.find("scene.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("'fluid.sped_of_sound'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'speed_of_sound'"), std::string::npos) << e;
+}
+
+TEST(SceneLoader, OutOfRangeValuesNameKeyAndRange) {
+  nlohmann::json doc = minimalScene();
+  doc["discretisation"]["support_radius"] = -1.0;
+  EXPECT_NE(errorOf(doc).find("'discretisation.support_radius': must be in (0, inf)"), std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["discretisation"]["spacing"] = 0.1;  // spacing >= h
+  EXPECT_NE(errorOf(doc).find("'discretisation.spacing': must be in (0, 0.1)"), std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["time"] = {{"output_interval", 0.0}};
+  EXPECT_NE(errorOf(doc).find("'time.output_interval'"), std::string::npos);
+}
+
+TEST(SceneLoader, WrongTypesAreRejected) {
+  nlohmann::json doc = minimalScene();
+  doc["fluid"] = {{"rest_density", "water"}};
+  EXPECT_NE(errorOf(doc).find("'fluid.rest_density': must be a number"), std::string::npos);
+  doc = minimalScene();
+  doc["tank"]["min"] = {0, 0};
+  EXPECT_NE(errorOf(doc).find("'tank.min': must be an array of 3 numbers"), std::string::npos);
+  doc = minimalScene();
+  doc["time"] = {{"mode", "implicit"}};
+  EXPECT_NE(errorOf(doc).find("must be one of \"adaptive\", \"fixed\""), std::string::npos);
+}
+
+TEST(SceneLoader, GeometryMustBeConsistent) {
+  nlohmann::json doc = minimalScene();
+  doc["liquid_blocks"][0]["max"] = {2.0, 0.5, 0.5};
+  EXPECT_NE(errorOf(doc).find("'liquid_blocks[0].min': the block must lie inside"), std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["tank"]["max"] = {1, 0, 1};
+  EXPECT_NE(errorOf(doc).find("'tank.max': max must exceed min"), std::string::npos);
+  doc = minimalScene();
+  doc.erase("liquid_blocks");
+  EXPECT_NE(errorOf(doc).find("'liquid_blocks': is required"), std::string::npos);
+}
+
+TEST(SceneLoader, MissingOrBrokenFileIsNamed) {
+  try {
+    loadSceneFile("/nonexistent/scene.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.json"), std::string::npos);
+  }
+}
+
+TEST(EditDistance, CountsEdits) {
+  EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(editDistance("", "abc"), 3u);
+  EXPECT_EQ(editDistance("same", "same"), 0u);
+}
+
+}  // namespace
+}  // namespace wake
