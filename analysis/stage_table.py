@@ -1,0 +1,68 @@
+"""Table 1 style timing table: median ms per step per stage, for each run given.
+
+    /usr/bin/python3 analysis/stage_table.py RUN.h5 [RUN.h5 ...] --out results/table --warmup 10
+
+writes table.md, table.csv and table.tex; each variant's overhead is its total over the WCSPH
+total of the same scene (when a wcsph run is among the inputs), so machines can be compared.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from wake_results import TABLE1_COLUMNS, median_stage_ms, read_run  # noqa: E402
+
+HEADERS = ["scene", "variant", "SPH solver", "collision detection", "turbulent wake synthesis",
+           "surface tension", "total", "x WCSPH", "output", "steps"]
+
+
+def build_rows(paths, warmup):
+    runs = [read_run(p) for p in paths]
+    medians = [median_stage_ms(r, warmup) for r in runs]
+    base = {r.scene: m["total"] for r, m in zip(runs, medians) if r.variant == "wcsph"}
+    rows = []
+    for r, m in zip(runs, medians):
+        ratio = m["total"] / base[r.scene] if r.scene in base else float("nan")
+        rows.append([r.scene, r.variant] + [m[c] for c in TABLE1_COLUMNS] +
+                    [m["total"], ratio, m["output"], m["steps"]])
+    return rows
+
+
+def _fmt(v, digits=2):
+    if isinstance(v, float):
+        return "-" if math.isnan(v) else f"{v:.{digits}f}"
+    return str(v)
+
+
+def write_tables(rows, out_prefix: Path):
+    out_prefix.parent.mkdir(parents=True, exist_ok=True)
+    md = ["| " + " | ".join(HEADERS) + " |", "|" + "---|" * len(HEADERS)]
+    md += ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in rows]
+    out_prefix.with_suffix(".md").write_text("\n".join(md) + "\n")
+    with open(out_prefix.with_suffix(".csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(HEADERS)
+        w.writerows(rows)
+    tex = ["\\begin{tabular}{ll" + "r" * (len(HEADERS) - 2) + "}", " & ".join(HEADERS) + " \\\\",
+           "\\hline"]
+    tex += [" & ".join(_fmt(v).replace("_", "\\_") for v in row) + " \\\\" for row in rows]
+    tex.append("\\end{tabular}")
+    out_prefix.with_suffix(".tex").write_text("\n".join(tex) + "\n")
+    return "\n".join(md)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", help="HDF5 files written by wake-run")
+    ap.add_argument("--out", default="table", help="output prefix (writes .md, .csv, .tex)")
+    ap.add_argument("--warmup", type=int, default=10, help="steps skipped before taking medians")
+    a = ap.parse_args(argv)
+    print(write_tables(build_rows(a.runs, a.warmup), Path(a.out)))
+
+
+if __name__ == "__main__":
+    main()

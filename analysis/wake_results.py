@@ -1,0 +1,85 @@
+"""Readers for wake-run's HDF5 output (layout documented in experiments/runner/hdf5_output.h).
+
+Everything returns plain numpy arrays and dicts, so analysis code does not depend on h5py
+objects staying open.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+TABLE1_COLUMNS = (
+    "sph_solver",
+    "collision_detection",
+    "turbulent_wake_synthesis",
+    "surface_tension",
+)
+
+
+def _text(value) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+@dataclass
+class Run:
+    """One run: metadata, the per-step table and the frame index."""
+
+    path: Path
+    attrs: dict
+    parameters: dict
+    steps: dict = field(repr=False)
+    stage_names: list
+    frame_names: list
+
+    @property
+    def variant(self) -> str:
+        return self.attrs["variant"]
+
+    @property
+    def scene(self) -> str:
+        return self.attrs["scene_name"]
+
+    def frame(self, index: int) -> dict:
+        """Fields of frame `index` (negative counts from the end), rows sorted by particle id."""
+        name = self.frame_names[index]
+        with h5py.File(self.path, "r") as f:
+            g = f["frames"][name]
+            out = {k: g[k][()] for k in g.keys()}
+            out.update({k: g.attrs[k] for k in g.attrs.keys()})
+        return out
+
+
+def read_run(path) -> Run:
+    path = Path(path)
+    with h5py.File(path, "r") as f:
+        attrs = {k: (_text(v) if isinstance(v, (bytes, str)) else v.item() if hasattr(v, "item") else v)
+                 for k, v in f.attrs.items()}
+        parameters = json.loads(_text(f["parameters"].attrs["scene_json"]))
+        steps = {k: f["steps"][k][()] for k in f["steps"].keys()}
+        stage_names = [_text(s) for s in f["steps"].attrs.get("stage_names", [])]
+        frame_names = sorted(f["frames"].keys())
+    return Run(path, attrs, parameters, steps, stage_names, frame_names)
+
+
+def median_stage_ms(run: Run, warmup: int = 10) -> dict:
+    """Median wall-clock ms per step of each Table 1 column and of the total, after `warmup` steps.
+
+    A column a variant does not have is NaN (printed as "-" like the paper's table).
+    """
+    pipeline_columns = set()
+    with h5py.File(run.path, "r") as f:
+        pipeline_columns = {_text(c) for c in f["pipeline"].attrs["stage_columns"]}
+    n = len(run.steps["step"])
+    if n <= warmup:
+        raise ValueError(f"{run.path}: {n} steps, need more than the {warmup} warm-up steps")
+    out = {}
+    for c in TABLE1_COLUMNS:
+        out[c] = float(np.median(run.steps[c + "_ms"][warmup:])) if c in pipeline_columns else float("nan")
+    out["total"] = float(np.median(run.steps["total_ms"][warmup:]))
+    out["output"] = float(np.median(run.steps["output_ms"][warmup:]))
+    out["steps"] = n - warmup
+    return out

@@ -1,0 +1,78 @@
+// WCSPH cost per stage at 10 K, 60 K and 240 K liquid particles (a resting block in a closed
+// tank, spacing h/2: ~33 neighbours), 1 and 2 threads. Counters: ms per call and seconds per
+// particle, so "cost per particle stays flat" can be read off directly.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <cmath>
+#include <memory>
+
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "sph/akinci_boundary.h"
+#include "sph/neighbour_update.h"
+#include "sph/pressure_viscosity_forces.h"
+#include "sph/summation_density.h"
+#include "variants/variant_registry.h"
+
+namespace {
+
+// A cube-ish block of about `particles` liquid particles at spacing 0.02 m, h = 0.04 m.
+std::unique_ptr<wake::Simulation> makeBlock(long particles, int threads) {
+  const double s = 0.02;
+  const int side = static_cast<int>(std::cbrt(static_cast<double>(particles)));
+  const double edge = side * s;
+  nlohmann::json doc = {
+      {"name", "bench_block_" + std::to_string(particles)},
+      {"fluid", {{"speed_of_sound", 30.0}, {"viscosity_alpha", 0.05}}},
+      {"discretisation", {{"support_radius", 2 * s}, {"spacing", s}}},
+      {"tank", {{"min", {0, 0, 0}}, {"max", {edge, edge, 1.2 * edge}}, {"open_top", false}}},
+      {"liquid_blocks", {{{"min", {0, 0, 0}}, {"max", {edge, edge, edge}}, {"hydrostatic", true}}}}};
+  auto sim = std::make_unique<wake::Simulation>(wake::parseScene(doc, "benchmark"), "wcsph",
+                                                wake::makeDefaultRegistry(), threads);
+  sim->step();  // neighbour lists, densities and pressures in place
+  return sim;
+}
+
+void report(benchmark::State& st, const wake::Simulation& sim) {
+  const double n = static_cast<double>(sim.state().fluid.size());
+  st.counters["liquid"] = n;
+  st.counters["neighbours"] = static_cast<double>(sim.state().fluid_neighbours.totalPairs()) / n;
+  // Seconds per particle per call (printed with an SI prefix, e.g. 350n).
+  st.counters["s_per_particle"] = benchmark::Counter(
+      n * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+template <class F>
+void runStage(benchmark::State& st, F stage) {
+  auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
+  for (auto _ : st) stage(sim->state());
+  report(st, *sim);
+}
+
+void BM_NeighbourSearch(benchmark::State& st) { runStage(st, wake::updateFluidNeighbours); }
+void BM_BoundaryNeighbours(benchmark::State& st) { runStage(st, wake::updateBoundaryNeighbours); }
+void BM_Density(benchmark::State& st) { runStage(st, wake::computeSummationDensity); }
+void BM_Forces(benchmark::State& st) { runStage(st, wake::computePressureViscosityForces); }
+
+void BM_FullStep(benchmark::State& st) {
+  auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
+  for (auto _ : st) sim->step();
+  report(st, *sim);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (long n : {10000L, 60000L, 240000L})
+    for (long t : {1L, 2L}) b->Args({n, t});
+  b->ArgNames({"particles", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_NeighbourSearch)->Apply(sizes);
+BENCHMARK(BM_BoundaryNeighbours)->Apply(sizes);
+BENCHMARK(BM_Density)->Apply(sizes);
+BENCHMARK(BM_Forces)->Apply(sizes);
+BENCHMARK(BM_FullStep)->Apply(sizes);
+
+}  // namespace
+
+BENCHMARK_MAIN();

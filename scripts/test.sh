@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing (Debian packages), builds, runs every CTest
+# label (unit, physics, validation, cli) and the Python tests. Exit code is non-zero on any failure.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${WAKE_BUILD_DIR:-$root/build}
+bash "$root/scripts/setup.sh"
+WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
+
+status=0
+ctest --test-dir "$build" -j "$(nproc)" --output-on-failure --timeout 900 || status=1
+
+python_tests=("$root/analysis/tests")
+[[ -d "$root/tests/python" ]] && python_tests+=("$root/tests/python")
+WAKE_BUILD_DIR="$build" WAKE_PYTHON_DIR="$build/python" \
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider "${python_tests[@]}" || status=1
+exit $status

@@ -1,0 +1,235 @@
+// wake.Simulation: the runner's Simulation driven from Python.
+//
+// Field properties (positions, velocities, ...) are read-only numpy views of the C++ arrays, not
+// copies. Each view keeps the Simulation object alive, so `del sim` never frees memory under a
+// live view. A step may reallocate or re-order the arrays (Z-order re-sorting every
+// resort_interval steps), so a view read before step(), run_for() or write() must not be used
+// after it: read the property again. `generation` counts the calls that may have invalidated
+// views.
+#include <omp.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "array_views.h"
+#include "bindings.h"
+#include "core/timing_column.h"
+#include "runner/hdf5_output.h"
+#include "runner/run_loop.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+
+namespace py = pybind11;
+
+namespace wake::python {
+namespace {
+
+// A scene given as a path (str or os.PathLike) or as a dict of the scene file's JSON.
+SceneConfig sceneFrom(const py::object& scene) {
+  if (py::isinstance<py::dict>(scene)) {
+    const std::string text = py::module_::import("json").attr("dumps")(scene).cast<std::string>();
+    return parseScene(nlohmann::json::parse(text), "<dict>");
+  }
+  const py::object path = py::module_::import("os").attr("fspath")(scene);
+  if (!py::isinstance<py::str>(path))
+    throw py::type_error("scene must be a str path, an os.PathLike or a dict");
+  return loadSceneFile(path.cast<std::string>());
+}
+
+class PySimulation {
+ public:
+  PySimulation(const py::object& scene, const std::optional<std::string>& variant, int threads)
+      : requested_threads_(threads) {
+    if (threads < 0) throw py::value_error("threads must be >= 0, got " + std::to_string(threads));
+    SceneConfig config = sceneFrom(scene);
+    const std::string name = variant.value_or(config.default_variant);
+    const std::string origin = config.file;
+    try {
+      sim_.emplace(std::move(config), name, makeDefaultRegistry(), threads);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(origin + ": " + e.what());  // as wake-run reports it
+    }
+  }
+
+  // Runs n steps with the GIL released; checks for Ctrl-C between steps. Returns steps taken.
+  std::int64_t step(std::int64_t n) {
+    if (n < 0) throw py::value_error("n must be >= 0, got " + std::to_string(n));
+    ++generation_;
+    for (std::int64_t k = 0; k < n; ++k) {
+      stepOnce();
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
+    return n;
+  }
+
+  // Steps until simulated time has advanced by `seconds` (same 1e-9 s slack as wake-run).
+  std::int64_t runFor(double seconds) {
+    if (!(seconds >= 0)) throw py::value_error("seconds must be >= 0");
+    ++generation_;
+    const double end = sim_->state().time + seconds;
+    std::int64_t steps = 0;
+    while (sim_->state().time < end - 1e-9) {
+      stepOnce();
+      ++steps;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
+    return steps;
+  }
+
+  // The wake-run loop into an HDF5 file. `time` is the end time (s of simulated time, as
+  // wake-run --time). Raises SimulationFault after closing the file if the run stopped on one.
+  py::dict write(const std::string& path, std::optional<std::int64_t> steps,
+                 std::optional<double> time, std::optional<double> output_interval) {
+    RunLimits limits;
+    limits.steps = steps.value_or(0);
+    limits.end_time = time.value_or(sim_->scene().end_time);
+    limits.output_interval = output_interval.value_or(sim_->scene().output_interval);
+    if (steps && *steps <= 0) throw py::value_error("steps must be >= 1");
+    if (time && !(*time > 0)) throw py::value_error("time must be > 0");
+    if (!(limits.output_interval > 0)) throw py::value_error("output_interval must be > 0");
+    ++generation_;
+    RunResult r;
+    {
+      py::gil_scoped_release release;
+      applyThreads();
+      Hdf5Output out(path, *sim_, commandLine(path, limits));
+      r = runSimulation(*sim_, out, limits, nullptr);
+    }
+    if (r.status == RunStatus::kFault) throw SimulationFault(r.message, sim_->state().step, 0);
+    py::dict d;
+    d["status"] = statusName(r.status);
+    d["message"] = r.message;
+    d["steps"] = r.steps;
+    d["frames"] = r.frames;
+    return d;
+  }
+
+  py::dict lastTimings() const {
+    const StepTimes& t = sim_->lastTimes();
+    py::dict d;
+    for (std::size_t c = 0; c < kTimingColumnCount; ++c)
+      d[py::str(std::string(kTimingColumnNames[c]))] = t.column_ms[c];
+    d["total"] = t.total_ms;
+    return d;
+  }
+
+  std::vector<std::string> stageNames() const {
+    std::vector<std::string> names;
+    for (const Stage& s : sim_->pipeline().stages()) names.push_back(s.name);
+    return names;
+  }
+
+  const Simulation& sim() const { return *sim_; }
+  std::uint64_t generation() const { return generation_; }
+
+ private:
+  void stepOnce() {
+    py::gil_scoped_release release;
+    applyThreads();
+    sim_->step();
+  }
+
+  // omp_set_num_threads acts on the calling thread; Python may step from another thread than
+  // the one that built the simulation.
+  void applyThreads() const {
+    if (requested_threads_ > 0) omp_set_num_threads(requested_threads_);
+  }
+
+  std::string commandLine(const std::string& path, const RunLimits& limits) const {
+    return "python: wake.Simulation(" + sim_->scene().file + ", variant=" + sim_->variant() +
+           ", threads=" + std::to_string(requested_threads_) + ").write(" + path +
+           ", steps=" + std::to_string(limits.steps) + ", time=" + std::to_string(limits.end_time) +
+           ", output_interval=" + std::to_string(limits.output_interval) + ")";
+  }
+
+  int requested_threads_;
+  std::optional<Simulation> sim_;
+  std::uint64_t generation_ = 0;
+};
+
+const SimulationState& stateOf(const py::object& self) {
+  return self.cast<const PySimulation&>().sim().state();
+}
+
+}  // namespace
+
+void bindSimulation(py::module_& m) {
+  py::class_<PySimulation> c(m, "Simulation", R"(One scene run with one solver variant.
+
+scene: a scene file path (str or os.PathLike) or a dict of the scene file's JSON.
+variant: a name from wake.variants(); None takes the scene's "variant" (default wcsph).
+threads: OpenMP threads (> 0), or 0 for OpenMP's default.
+
+Field properties are read-only numpy views of the C++ arrays (no copy) that keep the
+simulation alive. step(), run_for() and write() may reallocate or re-order the arrays:
+read the property again afterwards; a view taken before must not be used.)");
+  c.def(py::init<const py::object&, const std::optional<std::string>&, int>(), py::arg("scene"),
+        py::arg("variant") = py::none(), py::arg("threads") = 0);
+  c.def("step", &PySimulation::step, py::arg("n") = 1,
+        "Runs n steps (GIL released). Returns n. Invalidates field views.");
+  c.def("run_for", &PySimulation::runFor, py::arg("seconds"),
+        "Steps until simulated time has advanced by `seconds`. Returns the steps taken.");
+  c.def("write", &PySimulation::write, py::arg("path"), py::arg("steps") = py::none(),
+        py::arg("time") = py::none(), py::arg("output_interval") = py::none(),
+        "Runs wake-run's loop into the HDF5 file `path` (same layout). `steps` stops after "
+        "that many steps; else `time` (end time, s; default the scene's end_time). Returns a "
+        "dict status/message/steps/frames; raises SimulationFault on a fault.");
+  c.def("last_timings", &PySimulation::lastTimings,
+        "Wall-clock ms of the last step per Table 1 column, and 'total'.");
+  c.def("stage_names", &PySimulation::stageNames, "The pipeline's stage names, in order.");
+
+  c.def_property_readonly("time", [](const PySimulation& s) { return s.sim().state().time; });
+  c.def_property_readonly("step_count",
+                          [](const PySimulation& s) { return s.sim().state().step; });
+  c.def_property_readonly("dt", [](const PySimulation& s) { return s.sim().state().dt; });
+  c.def_property_readonly("liquid_count",
+                          [](const PySimulation& s) { return s.sim().state().fluid.size(); });
+  c.def_property_readonly("boundary_count",
+                          [](const PySimulation& s) { return s.sim().state().boundary.size(); });
+  c.def_property_readonly("variant", [](const PySimulation& s) { return s.sim().variant(); });
+  c.def_property_readonly("threads", [](const PySimulation& s) { return s.sim().threads(); });
+  c.def_property_readonly("scene_name", [](const PySimulation& s) { return s.sim().scene().name; });
+  c.def_property_readonly(
+      "scene_json", [](const PySimulation& s) { return s.sim().scene().resolved.dump(); },
+      "Every scene value used, defaults included, as a JSON string.");
+  c.def_property_readonly("generation", &PySimulation::generation,
+                          "Counts the calls that may have invalidated field views.");
+
+  c.def_property_readonly(
+      "positions", [](const py::object& s) { return vectorView(stateOf(s).fluid.position, s); },
+      "(N, 3) float64, m");
+  c.def_property_readonly(
+      "velocities", [](const py::object& s) { return vectorView(stateOf(s).fluid.velocity, s); },
+      "(N, 3) float64, m/s");
+  c.def_property_readonly(
+      "density", [](const py::object& s) { return scalarView(stateOf(s).fluid.density, s); },
+      "(N,) float64, kg/m^3");
+  c.def_property_readonly(
+      "pressure", [](const py::object& s) { return scalarView(stateOf(s).fluid.pressure, s); },
+      "(N,) float64, Pa");
+  c.def_property_readonly(
+      "ids", [](const py::object& s) { return scalarView(stateOf(s).fluid.id, s); },
+      "(N,) uint32, stable particle ids");
+  c.def_property_readonly(
+      "boundary_positions",
+      [](const py::object& s) { return vectorView(stateOf(s).boundary.position, s); },
+      "(B, 3) float64, m");
+  c.def_property_readonly(
+      "boundary_normals",
+      [](const py::object& s) { return vectorView(stateOf(s).boundary.normal, s); },
+      "(B, 3) float64, unit outward normals");
+  c.def_property_readonly(
+      "boundary_volume",
+      [](const py::object& s) { return scalarView(stateOf(s).boundary.volume, s); },
+      "(B,) float64, m^3");
+}
+
+}  // namespace wake::python

@@ -1,0 +1,45 @@
+// The `wake` Python module. C++ errors arrive as Python exceptions carrying the message the
+// command-line runner prints: SceneError and std::invalid_argument as ValueError, a detected
+// fault (SimulationFault, TimeStepViolation) as wake.SimulationFault, a RuntimeError.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <exception>
+
+#include "bindings.h"
+#include "core/fault_check.h"
+#include "runner/scene_error.h"
+#include "sph/time_step_control.h"
+#include "variants/variant_registry.h"
+
+namespace py = pybind11;
+
+namespace {
+
+void registerExceptions(py::module_& m) {
+  static py::exception<wake::SimulationFault> fault(m, "SimulationFault", PyExc_RuntimeError);
+  fault.doc() = "A numerical fault detected during a step; the state holds that step's values.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const wake::SceneError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const wake::SimulationFault& e) {
+      fault(e.what());
+    } catch (const wake::TimeStepViolation& e) {
+      fault(e.what());
+    }
+  });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(wake, m) {
+  m.doc() = "SPH + vortex-filament wake harness: run scenes, read fields, evaluate Biot-Savart.";
+  registerExceptions(m);
+  m.def(
+      "variants", [] { return wake::makeDefaultRegistry().names(); },
+      "Names of the solver variants this build knows, in the order of the paper's Table 1.");
+  wake::python::bindSimulation(m);
+  wake::python::bindVortex(m);
+}

@@ -1,0 +1,202 @@
+"""Tests of the `wake` Python module (solvers/python).
+
+The module is found in $WAKE_PYTHON_DIR, else <repo>/build/python; wake-run in $WAKE_RUN, else
+next to the module's build folder (<build>/experiments/runner/wake-run).
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+MODULE_DIR = Path(os.environ.get("WAKE_PYTHON_DIR", REPO / "build" / "python"))
+WAKE_RUN = Path(os.environ.get("WAKE_RUN", MODULE_DIR.parent / "experiments" / "runner" / "wake-run"))
+SCENES = REPO / "experiments" / "scenes"
+DAM_BREAK = SCENES / "dam_break_quick.json"
+
+sys.path.insert(0, str(MODULE_DIR))
+wake = pytest.importorskip("wake")
+
+
+def last_frame(path):
+    with h5py.File(path, "r") as f:
+        frames = f["frames"]
+        frame = frames[sorted(frames.keys())[-1]]
+        return {name: frame[name][()] for name in frame.keys()}, dict(frame.attrs)
+
+
+def sorted_by_id(sim):
+    order = np.argsort(sim.ids, kind="stable")
+    return {
+        "id": sim.ids[order],
+        "positions": sim.positions[order],
+        "velocities": sim.velocities[order],
+        "density": sim.density[order],
+        "pressure": sim.pressure[order],
+    }
+
+
+@pytest.fixture(scope="module")
+def cli_run(tmp_path_factory):
+    if not WAKE_RUN.is_file():
+        pytest.skip(f"wake-run not built at {WAKE_RUN} (set WAKE_RUN)")
+    out = tmp_path_factory.mktemp("cli") / "dam_break_quick.h5"
+    subprocess.run(
+        [str(WAKE_RUN), str(DAM_BREAK), "--steps", "20", "--threads", "2", "--out", str(out), "--quiet"],
+        check=True,
+    )
+    return out
+
+
+def test_variants_lists_wcsph():
+    assert "wcsph" in wake.variants()
+
+
+def test_python_steps_match_command_line_run(cli_run):
+    sim = wake.Simulation(DAM_BREAK, threads=2)
+    sim.step(20)
+    frame, attrs = last_frame(cli_run)
+    assert attrs["step"] == sim.step_count == 20
+    assert attrs["time"] == sim.time
+    ours = sorted_by_id(sim)
+    for name in ("id", "positions", "velocities", "density", "pressure"):
+        np.testing.assert_array_equal(ours[name], frame[name], err_msg=name)
+
+
+def test_write_matches_command_line_layout_and_values(cli_run, tmp_path):
+    sim = wake.Simulation(str(DAM_BREAK), threads=2)
+    result = sim.write(tmp_path / "py.h5", steps=20)
+    assert result["status"] == "completed" and result["steps"] == 20
+    with h5py.File(cli_run, "r") as a, h5py.File(tmp_path / "py.h5", "r") as b:
+        names_a, names_b = [], []
+        a.visit(names_a.append)
+        b.visit(names_b.append)
+        assert names_a == names_b
+        assert a["parameters"].attrs["scene_json"] == b["parameters"].attrs["scene_json"]
+        assert json.loads(sim.scene_json) == json.loads(b["parameters"].attrs["scene_json"])
+    frame_cli, _ = last_frame(cli_run)
+    frame_py, _ = last_frame(tmp_path / "py.h5")
+    for name, values in frame_cli.items():
+        np.testing.assert_array_equal(values, frame_py[name], err_msg=name)
+
+
+def test_fields_are_read_only_views_that_keep_the_simulation_alive():
+    sim = wake.Simulation(DAM_BREAK, threads=2)
+    n, b = sim.liquid_count, sim.boundary_count
+    pos = sim.positions
+    assert pos.shape == (n, 3) and pos.dtype == np.float64
+    assert np.shares_memory(pos, sim.positions)
+    assert not pos.flags.writeable
+    with pytest.raises(ValueError):
+        pos[0, 0] = 1.0
+    assert sim.velocities.shape == (n, 3)
+    assert sim.density.shape == sim.pressure.shape == sim.ids.shape == (n,)
+    assert sim.ids.dtype == np.uint32
+    assert sim.boundary_positions.shape == sim.boundary_normals.shape == (b, 3)
+    assert sim.boundary_volume.shape == (b,)
+    copy = pos.copy()
+    del sim
+    np.testing.assert_array_equal(pos, copy)  # the view's base still owns the memory
+    assert pos.base is not None
+
+
+def test_step_advances_and_views_must_be_reread():
+    sim = wake.Simulation(DAM_BREAK, threads=2)
+    generation = sim.generation
+    assert sim.step(2) == 2
+    assert sim.step_count == 2 and sim.time > 0 and sim.dt > 0
+    assert sim.generation > generation  # views read before the step are invalid now
+    timings = sim.last_timings()
+    assert set(timings) == {"sph_solver", "collision_detection", "turbulent_wake_synthesis",
+                            "surface_tension", "total"}
+    assert timings["total"] >= timings["sph_solver"] > 0
+    assert sim.stage_names()[0] == "neighbour search"
+    steps = sim.run_for(0.002)
+    assert steps >= 1 and sim.step_count == 2 + steps
+
+
+def test_scene_from_dict_equals_scene_from_file():
+    scene = json.loads(DAM_BREAK.read_text())
+    a = wake.Simulation(scene)
+    b = wake.Simulation(DAM_BREAK)
+    assert a.scene_json == b.scene_json
+    np.testing.assert_array_equal(a.positions, b.positions)
+
+
+def test_unknown_variant_is_a_value_error_naming_it():
+    with pytest.raises(ValueError, match="unknown variant 'no_such_variant'"):
+        wake.Simulation(DAM_BREAK, variant="no_such_variant")
+
+
+def test_misspelt_scene_key_is_a_value_error_naming_the_key():
+    scene = json.loads(DAM_BREAK.read_text())
+    scene["discretisation"]["resort_intervall"] = scene["discretisation"].pop("resort_interval")
+    with pytest.raises(ValueError, match="resort_intervall") as error:
+        wake.Simulation(scene)
+    assert str(error.value).startswith("<dict>: key ")
+
+
+def test_missing_scene_file_is_a_value_error():
+    with pytest.raises(ValueError, match="cannot be opened"):
+        wake.Simulation(SCENES / "no_such_scene.json")
+
+
+def test_simulation_fault_is_a_runtime_error():
+    assert issubclass(wake.SimulationFault, RuntimeError)
+
+
+def ring(radius, count):
+    angle = 2.0 * np.pi * np.arange(count) / count
+    return np.column_stack([radius * np.cos(angle), radius * np.sin(angle), np.zeros(count)])
+
+
+def ring_axis_error(count, method, radius=1.0, circulation=1.0, core=0.1):
+    z = 2.0 * radius * np.arange(-64, 65) / 64  # the C++ validation's 129 axis points
+    points = np.column_stack([np.zeros_like(z), np.zeros_like(z), z])
+    u = wake.induced_velocity(points, ring(radius, count), [(0, count, circulation, core)], method)
+    s = radius**2 + z**2 + core**2
+    exact = circulation * radius**2 / (2.0 * s**1.5)
+    exact_u = np.column_stack([np.zeros_like(z), np.zeros_like(z), exact])
+    return np.max(np.linalg.norm(u - exact_u, axis=1) / exact)
+
+
+@pytest.mark.parametrize("method", ["midpoint", "exact_segment"])
+def test_ring_axis_velocity_converges_at_second_order(method):
+    errors = [ring_axis_error(n, method) for n in (64, 128, 256, 512)]
+    orders = [math.log2(a / b) for a, b in zip(errors, errors[1:])]
+    assert all(abs(order - 2.0) < 0.05 for order in orders), (errors, orders)
+    assert errors[-1] < 1e-4
+
+
+def test_induced_velocity_sums_filaments_in_one_node_array():
+    a, b = ring(1.0, 32), ring(0.5, 16) + [0.0, 0.0, 0.3]
+    points = np.array([[0.1, 0.2, 0.0], [0.0, 0.0, 1.0]])
+    both = wake.induced_velocity(points, np.vstack([a, b]), [(0, 32, 1.0, 0.1), (32, 16, -0.5, 0.05)])
+    one = wake.induced_velocity(points, a, [(0, 32, 1.0, 0.1)])
+    two = wake.induced_velocity(points, b, [(0, 16, -0.5, 0.05)])
+    np.testing.assert_allclose(both, one + two, rtol=1e-12, atol=1e-15)
+
+
+def test_induced_velocity_rejects_bad_input():
+    nodes = ring(1.0, 8)
+    good = [(0, 8, 1.0, 0.1)]
+    with pytest.raises(ValueError, match=r"points must have shape \(n, 3\), got \(4, 2\)"):
+        wake.induced_velocity(np.zeros((4, 2)), nodes, good)
+    with pytest.raises(ValueError, match="points must have shape"):
+        wake.induced_velocity(np.zeros(3), nodes, good)
+    with pytest.raises(ValueError, match="nodes must have shape"):
+        wake.induced_velocity(np.zeros((4, 3)), nodes.T, good)
+    with pytest.raises(ValueError, match="uses nodes"):
+        wake.induced_velocity(np.zeros((4, 3)), nodes, [(4, 8, 1.0, 0.1)])
+    with pytest.raises(ValueError):
+        wake.induced_velocity(np.zeros((4, 3)), nodes, [(0, 8, 1.0, 0.0)])  # delta <= 0
+    with pytest.raises(ValueError):
+        wake.induced_velocity(np.zeros((4, 3)), nodes, good, method="simpson")
+    with pytest.raises(TypeError):
+        wake.induced_velocity("not an array", nodes, good)
