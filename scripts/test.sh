@@ -12,6 +12,6 @@ ctest --test-dir "$build" -j "$(nproc)" --output-on-failure --timeout 900 || sta
 
 python_tests=("$root/analysis/tests")
 [[ -d "$root/tests/python" ]] && python_tests+=("$root/tests/python")
-WAKE_BUILD_DIR="$build" WAKE_PYTHON_DIR="$build/python" \
+WAKE_BUILD_DIR="$build" WAKE_PYTHON_DIR="$build/python" WAKE_REQUIRE_MODULE=1 \
   /usr/bin/python3 -m pytest -q -p no:cacheprovider "${python_tests[@]}" || status=1
 exit $status

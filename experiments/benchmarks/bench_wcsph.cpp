@@ -26,8 +26,12 @@ std::unique_ptr<wake::Simulation> makeBlock(long particles, int threads) {
       {"name", "bench_block_" + std::to_string(particles)},
       {"fluid", {{"speed_of_sound", 30.0}, {"viscosity_alpha", 0.05}}},
       {"discretisation", {{"support_radius", 2 * s}, {"spacing", s}}},
-      {"tank", {{"min", {0, 0, 0}}, {"max", {edge, edge, 1.2 * edge}}, {"open_top", false}}},
-      {"liquid_blocks", {{{"min", {0, 0, 0}}, {"max", {edge, edge, edge}}, {"hydrostatic", true}}}}};
+      {"tank",
+       {{"min", {0, 0, 0}},
+        {"max", {edge, edge, 1.2 * edge}},
+        {"open_faces", nlohmann::json::array()}}},
+      {"liquid_blocks",
+       {{{"min", {0, 0, 0}}, {"max", {edge, edge, edge}}, {"hydrostatic", true}}}}};
   auto sim = std::make_unique<wake::Simulation>(wake::parseScene(doc, "benchmark"), "wcsph",
                                                 wake::makeDefaultRegistry(), threads);
   sim->step();  // neighbour lists, densities and pressures in place
@@ -39,8 +43,9 @@ void report(benchmark::State& st, const wake::Simulation& sim) {
   st.counters["liquid"] = n;
   st.counters["neighbours"] = static_cast<double>(sim.state().fluid_neighbours.totalPairs()) / n;
   // Seconds per particle per call (printed with an SI prefix, e.g. 350n).
-  st.counters["s_per_particle"] = benchmark::Counter(
-      n * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["s_per_particle"] =
+      benchmark::Counter(n * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 template <class F>
@@ -50,10 +55,18 @@ void runStage(benchmark::State& st, F stage) {
   report(st, *sim);
 }
 
-void BM_NeighbourSearch(benchmark::State& st) { runStage(st, wake::updateFluidNeighbours); }
-void BM_BoundaryNeighbours(benchmark::State& st) { runStage(st, wake::updateBoundaryNeighbours); }
-void BM_Density(benchmark::State& st) { runStage(st, wake::computeSummationDensity); }
-void BM_Forces(benchmark::State& st) { runStage(st, wake::computePressureViscosityForces); }
+void BM_NeighbourSearch(benchmark::State& st) {
+  runStage(st, wake::updateFluidNeighbours);
+}
+void BM_BoundaryNeighbours(benchmark::State& st) {
+  runStage(st, wake::updateBoundaryNeighbours);
+}
+void BM_Density(benchmark::State& st) {
+  runStage(st, wake::computeSummationDensity);
+}
+void BM_Forces(benchmark::State& st) {
+  runStage(st, wake::computePressureViscosityForces);
+}
 
 void BM_FullStep(benchmark::State& st) {
   auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));

@@ -12,7 +12,8 @@ add_library(wake_runner STATIC
 add_dependencies(wake_runner wake_build_info)
 target_include_directories(wake_runner PUBLIC ${CMAKE_SOURCE_DIR}/experiments
                                        PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(wake_runner PUBLIC wake_variants nlohmann_json::nlohmann_json
+target_compile_definitions(wake_runner PRIVATE WAKE_BUNNY_MESH="${WAKE_BUNNY_MESH}")
+target_link_libraries(wake_runner PUBLIC wake_variants wake_mesh nlohmann_json::nlohmann_json
                                          hdf5::hdf5_cpp hdf5::hdf5)
 wake_set_warnings(wake_runner)
 

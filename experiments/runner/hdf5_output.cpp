@@ -84,17 +84,37 @@ class AppendableTable {
 };
 
 const std::vector<std::string>& stepColumns() {
-  static const std::vector<std::string> columns = {
-      "step", "time", "dt", "sph_solver_ms", "collision_detection_ms",
-      "turbulent_wake_synthesis_ms", "surface_tension_ms", "total_ms", "output_ms",
-      "liquid_count", "max_speed", "max_density_ratio", "dt_cfl", "dt_force"};
+  static const std::vector<std::string> columns = {"step",
+                                                   "time",
+                                                   "dt",
+                                                   "sph_solver_ms",
+                                                   "collision_detection_ms",
+                                                   "turbulent_wake_synthesis_ms",
+                                                   "surface_tension_ms",
+                                                   "total_ms",
+                                                   "output_ms",
+                                                   "liquid_count",
+                                                   "max_speed",
+                                                   "max_density_ratio",
+                                                   "dt_cfl",
+                                                   "dt_force"};
   return columns;
 }
 
 std::vector<double> rowValues(const StepRecord& r) {
-  return {static_cast<double>(r.step), r.time, r.dt, r.column_ms[0], r.column_ms[1],
-          r.column_ms[2], r.column_ms[3], r.total_ms, r.output_ms,
-          static_cast<double>(r.liquid_count), r.max_speed, r.max_density_ratio, r.dt_cfl,
+  return {static_cast<double>(r.step),
+          r.time,
+          r.dt,
+          r.column_ms[0],
+          r.column_ms[1],
+          r.column_ms[2],
+          r.column_ms[3],
+          r.total_ms,
+          r.output_ms,
+          static_cast<double>(r.liquid_count),
+          r.max_speed,
+          r.max_density_ratio,
+          r.dt_cfl,
           r.dt_force};
 }
 
@@ -119,15 +139,15 @@ struct Hdf5Output::Impl {
   XdmfWriter xdmf;
   int frame_count = 0;
 
-  Impl(const std::string& p, std::size_t boundary_count)
-      : path(p), file(p, H5F_ACC_TRUNC), xdmf(xdmfPathFor(p), p, boundary_count) {}
+  Impl(const std::string& p, std::size_t boundary_count, bool moving_boundary)
+      : path(p), file(p, H5F_ACC_TRUNC), xdmf(xdmfPathFor(p), p, boundary_count, moving_boundary) {}
 };
 
 Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
                        const std::string& command_line) {
   H5::Exception::dontPrint();
   const SimulationState& state = sim.state();
-  impl_ = std::make_unique<Impl>(path, state.boundary.size());
+  impl_ = std::make_unique<Impl>(path, state.boundary.size(), sim.hasMovingBoundary());
   H5::H5File& f = impl_->file;
   H5::Group root = f.openGroup("/");
   writeStringAttribute(root, "format", "filament-wake-harness/1");
@@ -184,7 +204,8 @@ Hdf5Output::~Hdf5Output() {
   }
 }
 
-void Hdf5Output::writeFrame(const SimulationState& state) {
+void Hdf5Output::writeFrame(const Simulation& sim) {
+  const SimulationState& state = sim.state();
   const FluidParticles& fl = state.fluid;
   std::vector<std::uint32_t> order(fl.size());
   std::iota(order.begin(), order.end(), 0u);
@@ -204,6 +225,12 @@ void Hdf5Output::writeFrame(const SimulationState& state) {
   writeVec3Dataset(g, "velocities", gather(fl.velocity));
   writeVectorDataset(g, "density", gather(fl.density), H5::PredType::NATIVE_DOUBLE);
   writeVectorDataset(g, "pressure", gather(fl.pressure), H5::PredType::NATIVE_DOUBLE);
+  writeScalarAttribute(g, "liquid_inside_obstacles", H5::PredType::NATIVE_UINT64,
+                       static_cast<std::uint64_t>(sim.liquidInsideObstacles()));
+  if (sim.hasMovingBoundary()) {
+    writeVec3Dataset(g, "boundary_positions", state.boundary.position);
+    writeVec3Dataset(g, "boundary_velocities", state.boundary.velocity);
+  }
   impl_->xdmf.addFrame(name, state.time, fl.size());
   ++impl_->frame_count;
   flush();
@@ -236,7 +263,11 @@ void Hdf5Output::setStatus(const std::string& status, const std::string& message
   flush();
 }
 
-int Hdf5Output::frameCount() const { return impl_->frame_count; }
-const std::string& Hdf5Output::path() const { return impl_->path; }
+int Hdf5Output::frameCount() const {
+  return impl_->frame_count;
+}
+const std::string& Hdf5Output::path() const {
+  return impl_->path;
+}
 
 }  // namespace wake

@@ -8,9 +8,10 @@
 //   /pipeline              attrs stage_names, stage_columns (K strings each)
 //   /boundary/positions    (B, 3) m        /boundary/normals (B, 3)   /boundary/volume (B,) m^3
 //   /boundary/body         (B,) int        written once (static boundaries)
-//   /frames/NNNNNN/        attrs time (s), step; datasets id (N,), positions (N, 3) m,
-//                          velocities (N, 3) m/s, density (N,) kg/m^3, pressure (N,) Pa,
-//                          rows sorted by particle id
+//   /frames/NNNNNN/        attrs time (s), step, liquid_inside_obstacles; datasets id (N,),
+//                          positions (N, 3) m, velocities (N, 3) m/s, density (N,) kg/m^3,
+//                          pressure (N,) Pa, rows sorted by particle id; with moving
+//                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3)
 //   /steps/<column>        (S,) one row per step: step, time, dt, sph_solver_ms,
 //                          collision_detection_ms, turbulent_wake_synthesis_ms,
 //                          surface_tension_ms, total_ms, output_ms, liquid_count, max_speed,
@@ -38,8 +39,8 @@ class Hdf5Output {
   Hdf5Output(const Hdf5Output&) = delete;
   Hdf5Output& operator=(const Hdf5Output&) = delete;
 
-  void writeFrame(const SimulationState& state);  // then flushes
-  void appendStep(const StepRecord& record);      // buffered until the next flush
+  void writeFrame(const Simulation& sim);     // then flushes
+  void appendStep(const StepRecord& record);  // buffered until the next flush
   void flush();
   // Final status and message (e.g. the fault diagnostic), then flush.
   void setStatus(const std::string& status, const std::string& message);

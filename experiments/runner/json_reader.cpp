@@ -16,7 +16,9 @@ std::string formatBound(double v) {
   return s.str();
 }
 
-std::string typeName(const nlohmann::json& v) { return v.type_name(); }
+std::string typeName(const nlohmann::json& v) {
+  return v.type_name();
+}
 
 }  // namespace
 
@@ -28,8 +30,25 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::describe() const {
-  return (min_open ? "(" : "[") + formatBound(min) + ", " + formatBound(max) + (max_open ? ")" : "]");
+  // Built by appends: g++ 12 warns falsely (-Wrestrict) on chains of operator+ with literals.
+  std::string s(min_open ? "(" : "[");
+  s.append(formatBound(min)).append(", ").append(formatBound(max)).append(max_open ? ")" : "]");
+  return s;
 }
+
+namespace {
+
+// "a", "b", "c" for messages.
+std::string quotedList(const std::vector<std::string>& items) {
+  std::string list;
+  for (const std::string& a : items) {
+    if (!list.empty()) list.append(", ");
+    list.append("\"").append(a).append("\"");
+  }
+  return list;
+}
+
+}  // namespace
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -49,8 +68,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 JsonReader::JsonReader(const nlohmann::json& object, std::string path, std::string file,
                        nlohmann::json& resolved)
     : object_(object), path_(std::move(path)), file_(std::move(file)), resolved_(&resolved) {
-  if (!object_.is_object())
-    fail("", std::string("must be an object, got ") + typeName(object_));
+  if (!object_.is_object()) fail("", std::string("must be an object, got ") + typeName(object_));
   if (!resolved_->is_object()) *resolved_ = nlohmann::json::object();
 }
 
@@ -68,7 +86,8 @@ double JsonReader::number(const std::string& key, double fallback, Range range) 
   const nlohmann::json* v = lookup(key);
   double value = fallback;
   if (v) {
-    if (!v->is_number()) fail(key, "must be a number in " + range.describe() + ", got " + typeName(*v));
+    if (!v->is_number())
+      fail(key, "must be a number in " + range.describe() + ", got " + typeName(*v));
     value = v->get<double>();
   }
   if (!range.contains(value))
@@ -122,10 +141,29 @@ std::string JsonReader::choice(const std::string& key, const std::string& fallba
                                const std::vector<std::string>& allowed) {
   std::string value = string(key, fallback);
   if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
-    std::string list;
-    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
-    fail(key, "must be one of " + list + ", got \"" + value + "\"");
+    fail(key, "must be one of " + quotedList(allowed) + ", got \"" + value + "\"");
   }
+  return value;
+}
+
+std::vector<std::string> JsonReader::choiceList(const std::string& key,
+                                                const std::vector<std::string>& fallback,
+                                                const std::vector<std::string>& allowed) {
+  const nlohmann::json* v = lookup(key);
+  std::vector<std::string> value = fallback;
+  const std::string list = quotedList(allowed);
+  if (v) {
+    if (!v->is_array())
+      fail(key, "must be an array of strings from " + list + ", got " + v->dump());
+    value.clear();
+    for (const auto& e : *v) {
+      if (!e.is_string() ||
+          std::find(allowed.begin(), allowed.end(), e.get<std::string>()) == allowed.end())
+        fail(key, "entries must be one of " + list + ", got " + e.dump());
+      value.push_back(e.get<std::string>());
+    }
+  }
+  (*resolved_)[key] = value;
   return value;
 }
 

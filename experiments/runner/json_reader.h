@@ -42,6 +42,10 @@ class JsonReader {
   std::string string(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
+  // An array of strings, each one of `allowed`.
+  std::vector<std::string> choiceList(const std::string& key,
+                                      const std::vector<std::string>& fallback,
+                                      const std::vector<std::string>& allowed);
   Vec3 vec3(const std::string& key, const Vec3& fallback);
   Vec3 requiredVec3(const std::string& key);
 
@@ -54,8 +58,9 @@ class JsonReader {
   // Throws SceneError on the first key that was never asked for.
   void rejectUnknownKeys() const;
 
-
-  std::string keyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string keyPath(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const;
   const std::string& file() const { return file_; }
 

@@ -23,8 +23,10 @@ void ProgressLine::update(std::int64_t step, double time, double step_ms) {
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   double fraction = 0.0;
-  if (total_steps_ > 0) fraction = static_cast<double>(step) / static_cast<double>(total_steps_);
-  else if (end_time_ > 0.0) fraction = time / end_time_;
+  if (total_steps_ > 0)
+    fraction = static_cast<double>(step) / static_cast<double>(total_steps_);
+  else if (end_time_ > 0.0)
+    fraction = time / end_time_;
   fraction = std::clamp(fraction, 1e-9, 1.0);
   const double eta = elapsed * (1.0 - fraction) / fraction;
   std::fprintf(stream_, "\rstep %lld  t = %.4f s  %.2f ms/step  %3.0f %%  ETA %.0f s   ",

@@ -38,9 +38,12 @@ bool finished(const SimulationState& s, const RunLimits& limits) {
 
 std::string statusName(RunStatus s) {
   switch (s) {
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kFault: return "fault";
-    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kFault:
+      return "fault";
+    case RunStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -52,13 +55,13 @@ RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limit
   ProgressLine progress(stderr, limits.progress, limits.steps, limits.end_time);
   RunResult result;
   const std::int64_t first_step = state.step;
-  if (out.frameCount() == 0) out.writeFrame(state);
+  if (out.frameCount() == 0) out.writeFrame(sim);
   double next_output = state.time + limits.output_interval;
   while (!finished(state, limits)) {
     if (stop_requested && stop_requested->load()) {
       result.status = RunStatus::kInterrupted;
       result.message = "stopped by a signal at step " + std::to_string(state.step);
-      out.writeFrame(state);  // the current state is good: keep it
+      out.writeFrame(sim);  // the current state is good: keep it
       break;
     }
     try {
@@ -74,7 +77,7 @@ RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limit
     StepRecord record = recordOf(sim);
     if (state.time >= next_output - 1e-12 || finished(state, limits)) {
       const auto t0 = Clock::now();
-      out.writeFrame(state);
+      out.writeFrame(sim);
       record.output_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
       while (next_output <= state.time + 1e-12) next_output += limits.output_interval;
     }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "boundary/cylinder_mesh.h"
+#include "boundary/mesh_sampler.h"
+#include "runner/scene_error.h"
 #include "sph/akinci_boundary.h"
 
 namespace wake {
@@ -22,23 +25,24 @@ void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& bounda
   // gives rest density there (at half a spacing it would be ~40 % too dense).
   const int layers = tank.wall_layers;
   const double lattice_volume = tank.akinci_volumes ? 0.0 : spacing * spacing * spacing;
-  const std::vector<double> xs = wallAxisCoordinates(tank.min.x, tank.max.x, spacing, layers, layers);
-  const std::vector<double> ys = wallAxisCoordinates(tank.min.y, tank.max.y, spacing, layers, layers);
-  const std::vector<double> zs =
-      wallAxisCoordinates(tank.min.z, tank.max.z, spacing, layers, tank.open_top ? 0 : layers);
-  // -1 / +1 when the index lies in the low / high wall on that axis, 0 inside the tank.
-  auto side = [&](std::size_t i, std::size_t n, bool has_hi) -> int {
+  auto axis = [&](int a) {
+    const int lo = tank.open[2 * a] ? 0 : layers, hi = tank.open[2 * a + 1] ? 0 : layers;
+    return wallAxisCoordinates(tank.min[a], tank.max[a], spacing, lo, hi);
+  };
+  const std::vector<double> xs = axis(0), ys = axis(1), zs = axis(2);
+  // -1 / +1 when index i on axis a lies in its low / high wall, 0 inside the tank.
+  auto side = [&](int a, std::size_t i, std::size_t n) -> int {
     const auto l = static_cast<std::size_t>(layers);
-    if (i < l) return -1;
-    if (has_hi && i >= n - l) return +1;
+    if (!tank.open[2 * a] && i < l) return -1;
+    if (!tank.open[2 * a + 1] && i >= n - l) return +1;
     return 0;
   };
   for (std::size_t k = 0; k < zs.size(); ++k) {
-    const int sz = side(k, zs.size(), !tank.open_top);
+    const int sz = side(2, k, zs.size());
     for (std::size_t j = 0; j < ys.size(); ++j) {
-      const int sy = side(j, ys.size(), true);
+      const int sy = side(1, j, ys.size());
       for (std::size_t i = 0; i < xs.size(); ++i) {
-        const int sx = side(i, xs.size(), true);
+        const int sx = side(0, i, xs.size());
         if (sx == 0 && sy == 0 && sz == 0) continue;  // inside the tank
         // The normal points from the wall into the tank; corners average their faces.
         Vec3 n{-static_cast<double>(sx), -static_cast<double>(sy), -static_cast<double>(sz)};
@@ -60,7 +64,8 @@ void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidPa
   // column does not first fall and then ring acoustically for seconds.
   std::vector<double> z(nz), rho(nz, sph.rest_density);
   const double top = block.min.z + nz * s;
-  const double stiffness = sph.rest_density * sph.speed_of_sound * sph.speed_of_sound / sph.tait_exponent;
+  const double stiffness =
+      sph.rest_density * sph.speed_of_sound * sph.speed_of_sound / sph.tait_exponent;
   const double g = -sph.gravity.z;
   double zk = top;  // walk down from the surface, each layer's thickness s rho0 / rho
   for (int k = nz - 1; k >= 0; --k) {
@@ -85,16 +90,124 @@ void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidPa
       }
 }
 
-std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene) {
+TriangleMesh placedObstacleMesh(const SceneConfig& scene, std::size_t k) {
+  const ObstacleConfig& o = scene.obstacles[k];
+  TriangleMesh mesh;
+  try {
+    mesh = o.shape == "cylinder" ? makeCylinderMesh(o.radius, o.height, o.segments)
+                                 : readTriangleMesh(o.mesh_file);
+  } catch (const std::exception& e) {
+    throw SceneError(scene.file, "obstacles[" + std::to_string(k) + "]", e.what());
+  }
+  MeshPlacement placement = o.placement;
+  if (o.shape == "cylinder") placement.centre_base = false;  // its base centre is its origin
+  applyPlacement(placement, mesh);
+  return mesh;
+}
+
+SampledSurface obstacleSurface(const SceneConfig& scene, std::size_t k,
+                               ObstacleGeometry* geometry) {
+  const ObstacleConfig& o = scene.obstacles[k];
+  const TriangleMesh mesh = placedObstacleMesh(scene, k);
+  // Each obstacle gets its own stream of the scene's seed, so adding one leaves others as they
+  // were.
+  SampledSurface surface =
+      sampleMesh(mesh, o.spacing, scene.flow_velocity, scene.seed + 7919 * (k + 1));
+  if (geometry) {
+    geometry->inside = std::make_shared<MeshInsideTest>(mesh);
+    geometry->bbox_min = surface.bbox_min;
+    geometry->bbox_max = surface.bbox_max;
+    geometry->path = o.path;
+  }
+  return surface;
+}
+
+void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& surface,
+                 SimulationState& state) {
+  const auto body = static_cast<std::uint16_t>(k + 1);
+  BoundaryParticles& b = state.boundary;
+  const std::size_t first = b.size();
+  for (std::size_t i = 0; i < surface.positions.size(); ++i)
+    b.add(surface.positions[i], surface.normals[i], body);
+  for (std::size_t i = 0; i < surface.positions.size(); ++i)
+    b.characteristic_length[first + i] = surface.characteristic_length[i];
+  const ObstacleConfig& o = scene.obstacles[k];
+  if (o.path.moves())
+    state.moving_bodies.push_back(
+        {body, first, surface.positions.size(), surface.positions, o.path});
+}
+
+void removeLiquidAtObstacles(const SceneConfig& scene, const BoundaryParticles& boundary,
+                             FluidParticles& fluid) {
+  std::vector<Vec3> obstacle_points;
+  for (std::size_t b = 0; b < boundary.size(); ++b)
+    if (boundary.body[b] != 0) obstacle_points.push_back(boundary.position[b]);
+  if (obstacle_points.empty()) return;
+  // Closer than 3/4 spacing to an obstacle's surface, or inside it: the first liquid layer then
+  // sits about one spacing from the surface, as at the tank walls.
+  const double clearance = 0.75 * scene.sph.spacing;
+  NeighbourSearch grid(scene.domain.min, scene.domain.max, clearance);
+  grid.build(obstacle_points);
+  NeighbourLists near;
+  grid.query(fluid.position, near);
+  std::vector<std::uint8_t> remove(fluid.size(), 0);
+  for (std::size_t i = 0; i < fluid.size(); ++i) remove[i] = near.of(i).empty() ? 0 : 1;
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    const MeshInsideTest inside(placedObstacleMesh(scene, k));
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+      if (!remove[i] && inside.contains(fluid.position[i])) remove[i] = 1;
+  }
+  fluid.removeIf(remove);
+  // Ids stay 0..N-1 in lattice order, so frames of different scenes line up.
+  for (std::size_t i = 0; i < fluid.size(); ++i) fluid.id[i] = static_cast<std::uint32_t>(i);
+}
+
+ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid) {
+  const ChannelConfig& cc = *scene.channel;
+  const double s = scene.sph.spacing;
+  ChannelFlow c;
+  c.speed = cc.speed;
+  c.inflow_x = scene.tank.min.x;
+  c.buffer_length = cc.buffer_length;
+  c.outflow_x = cc.outflow_x;
+  c.newest_layer_x = c.inflow_x + 0.5 * s;
+  c.next_id = static_cast<std::uint32_t>(fluid.size());
+  // One layer of a hydrostatic block across the inflow section gives the injected lattice.
+  FluidParticles layer;
+  LiquidBlock section{{scene.tank.min.x, scene.tank.min.y, scene.tank.min.z},
+                      {scene.tank.min.x + s, scene.tank.max.y, scene.tank.min.z + cc.depth},
+                      {cc.speed, 0.0, 0.0},
+                      true};
+  fillLiquidBlock(section, scene.sph, layer);
+  for (std::size_t i = 0; i < layer.size(); ++i) {
+    if (i == 0 || layer.position[i].z != layer.position[i - 1].z) {
+      if (std::find(c.layer_z.begin(), c.layer_z.end(), layer.position[i].z) == c.layer_z.end()) {
+        c.layer_z.push_back(layer.position[i].z);
+        c.layer_density.push_back(layer.density[i]);
+      }
+    }
+    if (layer.position[i].z == layer.position[0].z) c.layer_y.push_back(layer.position[i].y);
+  }
+  return c;
+}
+
+std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
+                                                   std::vector<ObstacleGeometry>* geometry) {
   // The grid covers walls and liquid domain with one kernel radius to spare on every side.
   const double margin = scene.tank.wall_layers * scene.sph.spacing + scene.sph.support_radius;
   const Vec3 pad{margin, margin, margin};
   Domain grid_box{scene.domain.min - pad, scene.domain.max + pad};
-  auto state = std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
+  auto state =
+      std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
   state->fault_limits = scene.fault_limits;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    addObstacle(scene, k, obstacleSurface(scene, k, geometry ? &geometry->emplace_back() : nullptr),
+                *state);
+  removeLiquidAtObstacles(scene, state->boundary, state->fluid);
+  if (scene.channel) state->channel = makeChannel(scene, state->fluid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);
   computeBoundaryVolumes(*state);

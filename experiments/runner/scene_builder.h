@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "boundary/mesh_sampler.h"
 #include "core/simulation_state.h"
 #include "runner/scene_config.h"
 
@@ -20,6 +21,31 @@ void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& bounda
 // Appends a block's liquid particles with mass rho0 s^3; ids continue from fluid.size().
 void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidParticles& fluid);
 
-std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene);
+// What the runner keeps of an obstacle to count liquid particles inside it each frame.
+struct ObstacleGeometry {
+  std::shared_ptr<const MeshInsideTest> inside;  // the placed mesh at t = 0
+  Vec3 bbox_min, bbox_max;                       // m, at t = 0
+  PrescribedPath path = PrescribedPath::rest();
+};
+
+// Obstacle k's closed mesh at its placement (throws SceneError naming it for a bad mesh).
+TriangleMesh placedObstacleMesh(const SceneConfig& scene, std::size_t k);
+// Samples obstacle k of the scene (throws SceneError naming it for a bad mesh); fills geometry
+// if given.
+SampledSurface obstacleSurface(const SceneConfig& scene, std::size_t k, ObstacleGeometry* geometry);
+// Appends its boundary particles as body k + 1 (and a moving body if its path moves).
+void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& surface,
+                 SimulationState& state);
+// Removes liquid inside obstacles or within 3/4 spacing of their boundary particles; renumbers
+// the ids 0..N-1.
+void removeLiquidAtObstacles(const SceneConfig& scene, const BoundaryParticles& boundary,
+                             FluidParticles& fluid);
+// Inflow lattice and bookkeeping of an open channel.
+ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid);
+
+// The initial state: tank walls, liquid blocks, obstacles (sampled with CGAL), channel.
+// Obstacle geometry for inside-counting goes to `geometry` when it is not null.
+std::unique_ptr<SimulationState> buildInitialState(
+    const SceneConfig& scene, std::vector<ObstacleGeometry>* geometry = nullptr);
 
 }  // namespace wake

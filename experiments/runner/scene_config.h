@@ -3,12 +3,16 @@
 // written verbatim to the output's metadata.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "boundary/mesh_placement.h"
 #include "core/fault_check.h"
+#include "core/prescribed_path.h"
 #include "core/simulation_state.h"
 #include "core/sph_parameters.h"
 #include "core/vec3.h"
@@ -25,14 +29,36 @@ struct LiquidBlock {
 
 // A rectangular tank whose inner faces are the box [min, max]: walls of `wall_layers` layers of
 // boundary particles at the scene's spacing, the first half a spacing behind each face.
-// open_top leaves the top face without boundary particles.
+// An open face has no wall (the top of a tank; both ends of a channel).
 struct Tank {
+  enum Face { kXMin, kXMax, kYMin, kYMax, kZMin, kZMax };
   Vec3 min, max;
   int wall_layers = 2;
-  bool open_top = true;
+  std::array<bool, 6> open{false, false, false, false, false, true};  // by Face
   // false (default): wall volumes V_b = s^3, exact for a lattice wall of >= 2 layers;
   // true: Akinci's 1 / sum_k W_bk (see BoundaryParticles::known_volume).
   bool akinci_volumes = false;
+};
+
+// An obstacle: a procedural cylinder or a closed mesh file, placed, sampled at its own spacing
+// (Akinci volumes from neighbour sums), optionally moving on a prescribed path.
+struct ObstacleConfig {
+  std::string name;
+  std::string shape = "cylinder";     // "cylinder" or "mesh"
+  double radius = 0.5, height = 1.0;  // cylinder, m
+  int segments = 64;                  // cylinder polygon sides
+  std::string mesh_file;              // mesh: resolved path
+  MeshPlacement placement;            // applied to the mesh (cylinder: translation only)
+  double spacing = 0.0;               // boundary particle spacing, m
+  PrescribedPath path = PrescribedPath::rest();
+};
+
+// Open channel (core/channel_flow.h): inflow at the tank's x-min face, outflow before x-max.
+struct ChannelConfig {
+  double speed = 1.0;          // v0, m/s along +x
+  double buffer_length = 1.0;  // m
+  double outflow_x = 0.0;      // m
+  double depth = 1.0;          // liquid depth of the injected layers, m above tank.min.z
 };
 
 struct SceneConfig {
@@ -50,9 +76,12 @@ struct SceneConfig {
   Tank tank;
   Domain domain;  // liquid must stay inside: the tank's inner box, extended by the headroom
   std::vector<LiquidBlock> liquid_blocks;
+  std::vector<ObstacleConfig> obstacles;
+  std::optional<ChannelConfig> channel;
+  Vec3 flow_velocity{1.0, 0.0, 0.0};  // v0 of the liquid relative to the obstacles, m/s (Eq. 4)
 
-  double end_time = 1.0;         // s, default run length
-  double output_interval = 0.02; // s of simulated time between frames
+  double end_time = 1.0;          // s, default run length
+  double output_interval = 0.02;  // s of simulated time between frames
 
   nlohmann::json resolved;
 };

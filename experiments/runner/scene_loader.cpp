@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -23,8 +25,8 @@ void readFluid(JsonReader r, SphParameters& p) {
 
 void readDiscretisation(JsonReader r, SceneConfig& s) {
   s.sph.support_radius = r.requiredNumber("support_radius", Range::positive());
-  s.sph.spacing = r.number("spacing", 0.5 * s.sph.support_radius,
-                           {0.0, s.sph.support_radius, true, true});
+  s.sph.spacing =
+      r.number("spacing", 0.5 * s.sph.support_radius, {0.0, s.sph.support_radius, true, true});
   s.resort_interval =
       static_cast<int>(r.integer("resort_interval", s.resort_interval, Range::closed(0, 1e6)));
   r.rejectUnknownKeys();
@@ -43,7 +45,8 @@ void readTime(JsonReader r, SceneConfig& s) {
 }
 
 void readFaults(JsonReader r, FaultLimits& f) {
-  f.max_density_ratio = r.number("max_density_ratio", f.max_density_ratio, {1.0, 100.0, true, false});
+  f.max_density_ratio =
+      r.number("max_density_ratio", f.max_density_ratio, {1.0, 100.0, true, false});
   f.max_speed = r.number("max_speed", f.max_speed, Range::nonNegative());
   r.rejectUnknownKeys();
 }
@@ -59,17 +62,19 @@ void readTank(JsonReader r, SceneConfig& s) {
   s.tank.min = r.requiredVec3("min");
   s.tank.max = r.requiredVec3("max");
   requireOrdered(r, "max", s.tank.min, s.tank.max);
-  s.tank.wall_layers = static_cast<int>(r.integer("wall_layers", s.tank.wall_layers, Range::closed(1, 5)));
-  s.tank.open_top = r.boolean("open_top", s.tank.open_top);
-  s.tank.akinci_volumes =
-      r.choice("wall_volume", "lattice", {"lattice", "akinci"}) == "akinci";
+  s.tank.wall_layers =
+      static_cast<int>(r.integer("wall_layers", s.tank.wall_layers, Range::closed(1, 5)));
+  const std::vector<std::string> faces = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  const std::vector<std::string> open = r.choiceList("open_faces", {"z+"}, faces);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    s.tank.open[f] = std::find(open.begin(), open.end(), faces[f]) != open.end();
+  s.tank.akinci_volumes = r.choice("wall_volume", "lattice", {"lattice", "akinci"}) == "akinci";
   const double headroom = r.number("headroom", 0.0, Range::nonNegative());
   r.rejectUnknownKeys();
   // Liquid may sit inside the walls' thickness (a shallow penetration is not an escape) and up to
   // `headroom` above the tank top.
   const double wall = s.tank.wall_layers * s.sph.spacing;
-  s.domain = {s.tank.min - Vec3{wall, wall, wall},
-              s.tank.max + Vec3{wall, wall, s.tank.open_top ? headroom : wall + headroom}};
+  s.domain = {s.tank.min - Vec3{wall, wall, wall}, s.tank.max + Vec3{wall, wall, wall + headroom}};
 }
 
 void readLiquidBlocks(JsonReader& top, SceneConfig& s) {
@@ -85,6 +90,80 @@ void readLiquidBlocks(JsonReader& top, SceneConfig& s) {
     r.rejectUnknownKeys();
     s.liquid_blocks.push_back(b);
   }
+}
+
+PrescribedPath readMotion(JsonReader r) {
+  const std::string type = r.choice("type", "static", {"static", "constant_velocity", "path"});
+  PrescribedPath path = PrescribedPath::rest();
+  if (type == "constant_velocity")
+    path = PrescribedPath::constantVelocity(r.requiredVec3("velocity"));
+  if (type == "path") {
+    std::vector<PrescribedPath::Waypoint> points;
+    for (JsonReader& w : r.childArray("waypoints")) {
+      points.push_back({w.requiredNumber("time", Range::nonNegative()), w.requiredVec3("offset")});
+      w.rejectUnknownKeys();
+    }
+    try {
+      path = PrescribedPath::piecewiseLinear(std::move(points));
+    } catch (const std::invalid_argument& e) {
+      r.fail("waypoints", e.what());
+    }
+  }
+  r.rejectUnknownKeys();
+  return path;
+}
+
+// Mesh files are found relative to the scene file; "bunny" names the Stanford bunny that the
+// build extracts from Debian's libcgal-demo.
+std::string resolveMesh(const JsonReader& r, const std::string& file) {
+  if (file == "bunny") return WAKE_BUNNY_MESH;
+  const std::filesystem::path p(file);
+  if (p.is_absolute()) return file;
+  return (std::filesystem::path(r.file()).parent_path() / p).string();
+}
+
+void readObstacles(JsonReader& top, SceneConfig& s) {
+  for (JsonReader& r : top.childArray("obstacles")) {
+    ObstacleConfig o;
+    o.name = r.string("name", "obstacle" + std::to_string(s.obstacles.size() + 1));
+    o.shape = r.choice("shape", "cylinder", {"cylinder", "mesh"});
+    if (o.shape == "cylinder") {
+      o.radius = r.requiredNumber("radius", Range::positive());
+      o.height = r.requiredNumber("height", Range::positive());
+      o.segments = static_cast<int>(r.integer("segments", 128, Range::closed(8, 100000)));
+    } else {
+      o.mesh_file = resolveMesh(r, r.string("file", ""));
+      if (o.mesh_file.empty() || !std::filesystem::exists(o.mesh_file))
+        r.fail("file", "mesh file '" + o.mesh_file + "' does not exist");
+      o.placement.y_up = r.boolean("y_up", false);
+      o.placement.centre_base = r.boolean("centre_base", true);
+      o.placement.scale = r.number("scale", 1.0, Range::positive());
+      o.placement.rotation_z = r.number("rotation_z_degrees", 0.0, Range::closed(-360, 360)) *
+                               3.14159265358979323846 / 180.0;
+    }
+    o.placement.translation = r.requiredVec3("position");
+    o.spacing = r.number("spacing", s.sph.spacing, {0.0, s.sph.support_radius, true, true});
+    o.path = readMotion(r.child("motion"));
+    r.rejectUnknownKeys();
+    for (int a = 0; a < 3; ++a)
+      if (o.placement.translation[a] < s.tank.min[a] || o.placement.translation[a] > s.tank.max[a])
+        r.fail("position", "the obstacle must be placed inside the tank's inner box");
+    s.obstacles.push_back(std::move(o));
+  }
+}
+
+void readChannel(JsonReader r, SceneConfig& s) {
+  ChannelConfig c;
+  c.speed = r.requiredNumber("speed", Range::positive());
+  c.buffer_length = r.number("buffer_length", 4 * s.sph.spacing, Range::positive());
+  c.outflow_x = r.number("outflow_x", s.tank.max.x - s.sph.support_radius,
+                         {s.tank.min.x + c.buffer_length, s.tank.max.x, true, false});
+  c.depth = r.requiredNumber("depth", {0.0, s.tank.max.z - s.tank.min.z, true, false});
+  r.rejectUnknownKeys();
+  if (!s.tank.open[Tank::kXMin] || !s.tank.open[Tank::kXMax])
+    r.fail("speed", "a channel needs tank.open_faces to contain \"x-\" and \"x+\"");
+  s.channel = c;
+  s.flow_velocity = {c.speed, 0.0, 0.0};
 }
 
 }  // namespace
@@ -103,6 +182,9 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   readFaults(top.child("faults"), s.fault_limits);
   readTank(top.child("tank"), s);
   readLiquidBlocks(top, s);
+  if (top.has("channel")) readChannel(top.child("channel"), s);
+  if (!s.channel) s.flow_velocity = top.vec3("flow_velocity", s.flow_velocity);
+  readObstacles(top, s);
   top.rejectUnknownKeys();
   return s;
 }

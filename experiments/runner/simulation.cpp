@@ -12,10 +12,30 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
   const VariantInfo& info = registry.find(variant);
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
-  state_ = buildInitialState(scene_);
+  state_ = buildInitialState(scene_, &obstacles_);
   pipeline_ = info.make(*state_);
 }
 
-void Simulation::step() { pipeline_.run(*state_, last_times_); }
+void Simulation::step() {
+  pipeline_.run(*state_, last_times_);
+}
+
+std::size_t Simulation::liquidInsideObstacles() const {
+  const FluidParticles& f = state_->fluid;
+  std::size_t inside = 0;
+  for (const ObstacleGeometry& g : obstacles_) {
+    // Test in the obstacle's own frame at t = 0: move the particle back instead of the mesh.
+    const Vec3 shift = g.path.offset(state_->time);
+    const auto n = static_cast<std::ptrdiff_t>(f.size());
+#pragma omp parallel for schedule(static) reduction(+ : inside)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const Vec3 x = f.position[i] - shift;
+      const bool in_box = x.x >= g.bbox_min.x && x.x <= g.bbox_max.x && x.y >= g.bbox_min.y &&
+                          x.y <= g.bbox_max.y && x.z >= g.bbox_min.z && x.z <= g.bbox_max.z;
+      if (in_box && g.inside->contains(x)) ++inside;
+    }
+  }
+  return inside;
+}
 
 }  // namespace wake

@@ -7,6 +7,7 @@
 
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
+#include "runner/scene_builder.h"
 #include "runner/scene_config.h"
 #include "variants/variant_registry.h"
 
@@ -32,11 +33,17 @@ class Simulation {
   const std::string& variant() const { return variant_; }
   int threads() const { return threads_; }
 
+  // Liquid particles inside any obstacle now (point-in-mesh tests of the moved meshes); a
+  // correct boundary keeps this at 0.
+  std::size_t liquidInsideObstacles() const;
+  bool hasMovingBoundary() const { return !state_->moving_bodies.empty(); }
+
  private:
   SceneConfig scene_;
   std::string variant_;
   int threads_;
   std::unique_ptr<SimulationState> state_;
+  std::vector<ObstacleGeometry> obstacles_;
   Pipeline pipeline_;
   StepTimes last_times_;
 };

@@ -10,12 +10,12 @@
 namespace wake {
 
 struct StepRecord {
-  std::int64_t step = 0;  // 1-based index of the completed step
-  double time = 0.0;      // s, simulated time after the step
-  double dt = 0.0;        // s
+  std::int64_t step = 0;                               // 1-based index of the completed step
+  double time = 0.0;                                   // s, simulated time after the step
+  double dt = 0.0;                                     // s
   std::array<double, kTimingColumnCount> column_ms{};  // Table 1 columns, wall-clock ms
   double total_ms = 0.0;                               // sum of the columns
-  double output_ms = 0.0;  // ms spent writing output after this step (0 when no frame)
+  double output_ms = 0.0;        // ms spent writing output after this step (0 when no frame)
   std::vector<double> stage_ms;  // per pipeline stage
   std::uint64_t liquid_count = 0;
   double max_speed = 0.0;          // m/s

@@ -21,7 +21,9 @@ namespace {
 // The one piece of process-wide state: a signal handler can only reach a static object.
 std::atomic<bool> g_stop_requested{false};
 
-void onStopSignal(int) { g_stop_requested.store(true); }
+void onStopSignal(int) {
+  g_stop_requested.store(true);
+}
 
 constexpr const char* kUsage = R"(usage: wake-run SCENE.json [options]
        wake-run --list-variants
@@ -157,19 +159,23 @@ int main(int argc, char** argv) {
   try {
     wake::Hdf5Output out(out_path, *sim, commandLine(argc, argv));
     if (!opt.quiet)
-      std::fprintf(stderr, "wake-run: scene %s, variant %s, %zu liquid + %zu boundary particles, %d threads -> %s\n",
-                   scene.name.c_str(), sim->variant().c_str(), sim->state().fluid.size(),
-                   sim->state().boundary.size(), sim->threads(), out_path.c_str());
+      std::fprintf(
+          stderr,
+          "wake-run: scene %s, variant %s, %zu liquid + %zu boundary particles, %d threads -> %s\n",
+          scene.name.c_str(), sim->variant().c_str(), sim->state().fluid.size(),
+          sim->state().boundary.size(), sim->threads(), out_path.c_str());
     const wake::RunResult r = wake::runSimulation(*sim, out, limits, &g_stop_requested);
     if (!opt.quiet || r.status != wake::RunStatus::kCompleted)
       std::fprintf(stderr, "wake-run: %s after %lld steps, t = %.6g s, %d frames%s%s\n",
                    wake::statusName(r.status).c_str(), static_cast<long long>(r.steps),
-                   sim->state().time, r.frames, r.message.empty() ? "" : ": ",
-                   r.message.c_str());
+                   sim->state().time, r.frames, r.message.empty() ? "" : ": ", r.message.c_str());
     switch (r.status) {
-      case wake::RunStatus::kCompleted: return 0;
-      case wake::RunStatus::kFault: return 1;
-      case wake::RunStatus::kInterrupted: return 130;
+      case wake::RunStatus::kCompleted:
+        return 0;
+      case wake::RunStatus::kFault:
+        return 1;
+      case wake::RunStatus::kInterrupted:
+        return 130;
     }
   } catch (const std::exception& e) {
     std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";

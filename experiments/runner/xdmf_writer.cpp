@@ -32,9 +32,11 @@ void polyvertexGrid(std::ostream& out, const std::string& name, const std::strin
 
 }  // namespace
 
-XdmfWriter::XdmfWriter(std::string xmf_path, const std::string& h5_path,
-                       std::size_t boundary_count)
-    : xmf_path_(std::move(xmf_path)), boundary_count_(boundary_count) {
+XdmfWriter::XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count,
+                       bool moving_boundary)
+    : xmf_path_(std::move(xmf_path)),
+      boundary_count_(boundary_count),
+      moving_boundary_(moving_boundary) {
   const auto slash = h5_path.rfind('/');
   h5_name_ = slash == std::string::npos ? h5_path : h5_path.substr(slash + 1);
 }
@@ -62,7 +64,18 @@ void XdmfWriter::write() const {
       out << "    </Grid>\n";
     }
     out << "  </Grid>\n";
-    if (boundary_count_ > 0) {
+    if (boundary_count_ > 0 && moving_boundary_) {
+      out << "  <Grid Name=\"boundary\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (const Frame& f : frames_) {
+        const std::string base = "/frames/" + f.group + "/";
+        polyvertexGrid(out, "boundary_" + f.group, h5_name_, base + "boundary_positions",
+                       boundary_count_);
+        out << "      <Time Value=\"" << f.time << "\"/>\n";
+        attribute(out, "velocity", true, h5_name_, base + "boundary_velocities", boundary_count_);
+        out << "    </Grid>\n";
+      }
+      out << "  </Grid>\n";
+    } else if (boundary_count_ > 0) {
       polyvertexGrid(out, "boundary", h5_name_, "/boundary/positions", boundary_count_);
       attribute(out, "normal", true, h5_name_, "/boundary/normals", boundary_count_);
       attribute(out, "volume", false, h5_name_, "/boundary/volume", boundary_count_);

@@ -13,7 +13,9 @@ class XdmfWriter {
  public:
   // xmf_path: the sidecar to write; h5_path: the HDF5 file it refers to (by file name, so the
   // two can be moved together).
-  XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count);
+  // moving_boundary: boundary positions are per frame (a second temporal collection).
+  XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count,
+             bool moving_boundary);
 
   void addFrame(const std::string& group_name, double time, std::size_t liquid_count);
 
@@ -28,6 +30,7 @@ class XdmfWriter {
   std::string xmf_path_;
   std::string h5_name_;
   std::size_t boundary_count_;
+  bool moving_boundary_;
   std::vector<Frame> frames_;
 };
 

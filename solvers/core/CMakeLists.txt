@@ -4,7 +4,11 @@ add_library(wake_core STATIC
   pipeline.cpp
   fluid_particles.cpp
   fault_check.cpp
+  prescribed_path.cpp
 )
 target_include_directories(wake_core PUBLIC ${CMAKE_SOURCE_DIR}/solvers)
 target_link_libraries(wake_core PUBLIC OpenMP::OpenMP_CXX)
 wake_set_warnings(wake_core)
+# sqrt need not set errno: it compiles to one instruction without a library-call path, which
+# keeps the pair loops short and lets the compiler vectorise them.
+target_compile_options(wake_core PRIVATE -fno-math-errno)

@@ -10,17 +10,20 @@
 namespace wake {
 
 struct BoundaryParticles {
-  std::vector<Vec3> position;   // m
-  std::vector<Vec3> velocity;   // m/s, the rigid body's velocity at the particle
-  std::vector<Vec3> normal;     // unit outward normal of the solid surface
-  std::vector<double> volume;   // m^3, V_b = 1 / sum_k W_bk over boundary neighbours k
+  std::vector<Vec3> position;  // m
+  std::vector<Vec3> velocity;  // m/s, the rigid body's velocity at the particle
+  std::vector<Vec3> normal;    // unit outward normal of the solid surface
+  std::vector<double> volume;  // m^3, V_b = 1 / sum_k W_bk over boundary neighbours k
   // m^3; > 0 replaces Akinci's estimate by a known volume: a wall of >= 2 lattice layers that
   // continues the liquid's lattice has V_b = s^3 exactly, where 1 / sum_k W_bk over-weights the
   // face layer by ~18 % (only half its support holds boundary particles) and makes the first
   // liquid layer 2.6 % too dense. 0 = Akinci's estimate (single-layer mesh samples).
   std::vector<double> known_volume;
-  std::vector<double> psi;      // kg, Psi_b = rho0 V_b (Akinci 2012, Eq. 5)
+  std::vector<double> psi;          // kg, Psi_b = rho0 V_b (Akinci 2012, Eq. 5)
   std::vector<std::uint16_t> body;  // 0 = static tank walls, 1.. = obstacles in scene order
+  // m; the obstacle's width across the flow in the horizontal section through b (Eq. 4's L_i);
+  // 0 for tank walls.
+  std::vector<double> characteristic_length;
 
   std::size_t size() const { return position.size(); }
 
@@ -32,6 +35,7 @@ struct BoundaryParticles {
     known_volume.push_back(known_v);
     psi.push_back(0.0);
     body.push_back(body_index);
+    characteristic_length.push_back(0.0);
   }
 };
 

@@ -13,7 +13,8 @@ namespace {
 // Why particle i is faulty, or nullptr when it is fine.
 const char* faultOf(const FluidParticles& f, std::size_t i, const Domain& domain,
                     double max_density, double max_speed2) {
-  if (!isFinite(f.position[i]) || !isFinite(f.velocity[i])) return "non-finite position or velocity";
+  if (!isFinite(f.position[i]) || !isFinite(f.velocity[i]))
+    return "non-finite position or velocity";
   if (!std::isfinite(f.density[i]) || !std::isfinite(f.pressure[i]))
     return "non-finite density or pressure";
   if (f.density[i] > max_density) return "density blow-up";
@@ -40,9 +41,9 @@ void checkForFaults(const SimulationState& state, const FaultLimits& limits) {
   const Vec3 x = f.position[i], v = f.velocity[i];
   std::ostringstream msg;
   msg.precision(6);
-  msg << "step " << state.step << " (t = " << state.time << " s): particle id " << f.id[i]
-      << ": " << faultOf(f, i, state.domain, max_density, max_speed2) << "; position (" << x.x
-      << ", " << x.y << ", " << x.z << ") m, velocity (" << v.x << ", " << v.y << ", " << v.z
+  msg << "step " << state.step << " (t = " << state.time << " s): particle id " << f.id[i] << ": "
+      << faultOf(f, i, state.domain, max_density, max_speed2) << "; position (" << x.x << ", "
+      << x.y << ", " << x.z << ") m, velocity (" << v.x << ", " << v.y << ", " << v.z
       << ") m/s, density " << f.density[i] << " kg/m^3, pressure " << f.pressure[i]
       << " Pa (limits: density <= " << max_density << ", speed <= " << max_speed << ")";
   throw SimulationFault(msg.str(), state.step, f.id[i]);

@@ -11,6 +11,8 @@ namespace wake {
 struct NeighbourLists {
   std::vector<std::uint32_t> offsets;  // size queries + 1
   std::vector<std::uint32_t> indices;  // size offsets.back()
+  // Per-thread work space of NeighbourSearch::query, kept between calls; not part of the result.
+  std::vector<std::vector<std::uint32_t>> scratch;
 
   std::size_t queryCount() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   std::span<const std::uint32_t> of(std::size_t i) const {

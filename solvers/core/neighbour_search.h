@@ -48,7 +48,8 @@ class NeighbourSearch {
 
  private:
   int linearCell(const Vec3& x, std::array<int, 3>& c) const;
-  void queryOne(const Vec3& q, std::vector<std::uint32_t>& out) const;
+  // Appends the neighbours of q to buf[count..), growing buf as needed, and advances count.
+  void queryOne(const Vec3& q, std::vector<std::uint32_t>& buf, std::size_t& count) const;
 
   Vec3 origin_;
   double radius_;

@@ -22,7 +22,7 @@ struct Stage {
 
 // Wall-clock milliseconds of one step.
 struct StepTimes {
-  std::vector<double> stage_ms;                         // one per stage, pipeline order
+  std::vector<double> stage_ms;                        // one per stage, pipeline order
   std::array<double, kTimingColumnCount> column_ms{};  // sums of stage_ms by column
   double total_ms = 0.0;
 };

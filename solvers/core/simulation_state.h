@@ -6,13 +6,16 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/boundary_particles.h"
+#include "core/channel_flow.h"
 #include "core/cubic_spline_kernel.h"
 #include "core/fault_check.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
+#include "core/prescribed_path.h"
 #include "core/sph_parameters.h"
 #include "core/vec3.h"
 
@@ -29,11 +32,20 @@ struct Domain {
 
 // Bounds and extremes measured during a step, for the time-step control and diagnostics.
 struct StepStatistics {
-  double max_speed = 0.0;         // m/s, max |v| over liquid
-  double max_acceleration = 0.0;  // m/s^2, max |a| over liquid
-  double dt_cfl = 0.0;            // s, CFL bound of this step
-  double dt_force = 0.0;          // s, force bound of this step
+  double max_speed = 0.0;          // m/s, max |v| over liquid
+  double max_acceleration = 0.0;   // m/s^2, max |a| over liquid
+  double dt_cfl = 0.0;             // s, CFL bound of this step
+  double dt_force = 0.0;           // s, force bound of this step
   double max_density_ratio = 0.0;  // max rho / rho0
+};
+
+// An obstacle that moves rigidly on a prescribed path: its boundary particles are the slots
+// [first, first + count) of SimulationState::boundary, at reference + path.offset(t).
+struct MovingBody {
+  std::uint16_t body = 0;
+  std::size_t first = 0, count = 0;
+  std::vector<Vec3> reference;  // m, positions at t = 0
+  PrescribedPath path = PrescribedPath::rest();
 };
 
 struct SimulationState {
@@ -56,11 +68,13 @@ struct SimulationState {
   FluidParticles fluid;
   BoundaryParticles boundary;
 
-  NeighbourSearch fluid_grid;     // over fluid positions, rebuilt every step
-  NeighbourSearch boundary_grid;  // over boundary positions, rebuilt only when they move
-  NeighbourLists fluid_neighbours;     // fluid -> fluid, self included
-  NeighbourLists boundary_neighbours;  // fluid -> boundary
-  bool boundary_moved = true;          // set by obstacle motion; forces grid and volume rebuild
+  NeighbourSearch fluid_grid;             // over fluid positions, rebuilt every step
+  NeighbourSearch boundary_grid;          // over boundary positions, rebuilt only when they move
+  NeighbourLists fluid_neighbours;        // fluid -> fluid, self included
+  NeighbourLists boundary_neighbours;     // fluid -> boundary
+  bool boundary_moved = true;             // set by obstacle motion; forces grid and volume rebuild
+  std::vector<MovingBody> moving_bodies;  // empty: every boundary particle is static
+  std::optional<ChannelFlow> channel;     // open-channel inflow/outflow, if the scene has one
 
   int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps
   double time = 0.0;         // s

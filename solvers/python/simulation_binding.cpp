@@ -32,16 +32,24 @@ namespace py = pybind11;
 namespace wake::python {
 namespace {
 
+// A str or os.PathLike as a file-system path.
+std::string pathString(const py::object& path, const char* what) {
+  const py::object text = py::module_::import("os").attr("fspath")(path);
+  if (!py::isinstance<py::str>(text))
+    throw py::type_error(std::string(what) + " must be a str or an os.PathLike of str");
+  return text.cast<std::string>();
+}
+
 // A scene given as a path (str or os.PathLike) or as a dict of the scene file's JSON.
 SceneConfig sceneFrom(const py::object& scene) {
   if (py::isinstance<py::dict>(scene)) {
-    const std::string text = py::module_::import("json").attr("dumps")(scene).cast<std::string>();
+    // allow_nan=False: JSON has no NaN or Infinity; json.dumps raises ValueError on them.
+    const std::string text = py::module_::import("json")
+                                 .attr("dumps")(scene, py::arg("allow_nan") = false)
+                                 .cast<std::string>();
     return parseScene(nlohmann::json::parse(text), "<dict>");
   }
-  const py::object path = py::module_::import("os").attr("fspath")(scene);
-  if (!py::isinstance<py::str>(path))
-    throw py::type_error("scene must be a str path, an os.PathLike or a dict");
-  return loadSceneFile(path.cast<std::string>());
+  return loadSceneFile(pathString(scene, "scene"));
 }
 
 class PySimulation {
@@ -86,8 +94,9 @@ class PySimulation {
 
   // The wake-run loop into an HDF5 file. `time` is the end time (s of simulated time, as
   // wake-run --time). Raises SimulationFault after closing the file if the run stopped on one.
-  py::dict write(const std::string& path, std::optional<std::int64_t> steps,
+  py::dict write(const py::object& path_like, std::optional<std::int64_t> steps,
                  std::optional<double> time, std::optional<double> output_interval) {
+    const std::string path = pathString(path_like, "path");
     RunLimits limits;
     limits.steps = steps.value_or(0);
     limits.end_time = time.value_or(sim_->scene().end_time);
@@ -187,8 +196,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def("stage_names", &PySimulation::stageNames, "The pipeline's stage names, in order.");
 
   c.def_property_readonly("time", [](const PySimulation& s) { return s.sim().state().time; });
-  c.def_property_readonly("step_count",
-                          [](const PySimulation& s) { return s.sim().state().step; });
+  c.def_property_readonly("step_count", [](const PySimulation& s) { return s.sim().state().step; });
   c.def_property_readonly("dt", [](const PySimulation& s) { return s.sim().state().dt; });
   c.def_property_readonly("liquid_count",
                           [](const PySimulation& s) { return s.sim().state().fluid.size(); });

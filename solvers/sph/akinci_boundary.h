@@ -11,8 +11,9 @@ struct SimulationState;
 // built over the boundary positions.
 void computeBoundaryVolumes(SimulationState& state);
 
-// Rebuilds the boundary grid and volumes when boundary particles moved, then lists each liquid
-// particle's boundary neighbours within h.
+// Rebuilds the boundary grid and the moving bodies' volumes when boundary particles moved, then
+// lists each liquid particle's boundary neighbours within h. Static volumes come from the initial
+// computeBoundaryVolumes().
 void updateBoundaryNeighbours(SimulationState& state);
 
 }  // namespace wake

@@ -1,14 +1,18 @@
 #include "sph/pressure_viscosity_forces.h"
 
+#include <cmath>
+#include <vector>
+
 #include "core/simulation_state.h"
 
 namespace wake {
 namespace {
 
-// Monaghan's Pi_ij without the nu factor: -v.x / (|x|^2 + 0.01 h^2) when approaching, else 0.
-inline double approachTerm(const Vec3& vij, const Vec3& xij, double r2, double eps_h2) {
+// min(v.x, 0): Monaghan's Pi_ij acts only on approaching pairs. Selected rather than branched on,
+// since the sign of v.x varies from pair to pair.
+inline double approachingRate(const Vec3& vij, const Vec3& xij) {
   const double vx = dot(vij, xij);
-  return vx < 0.0 ? -vx / (r2 + eps_h2) : 0.0;
+  return vx < 0.0 ? vx : 0.0;
 }
 
 }  // namespace
@@ -24,30 +28,37 @@ void computePressureViscosityForces(SimulationState& state) {
   const double visc_boundary = 0.5 * prm.boundary_viscosity_alpha * h * prm.speed_of_sound;
   const double inv_rho0_sq = 1.0 / (prm.rest_density * prm.rest_density);
   const auto n = static_cast<std::ptrdiff_t>(f.size());
+  // p / rho^2 once per particle instead of once per pair: the same value, a division less.
+  std::vector<double> pressure_term(f.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    pressure_term[i] = f.pressure[i] / (f.density[i] * f.density[i]);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], vi = f.velocity[i];
     const double rho_i = f.density[i];
-    const double pi_term = f.pressure[i] / (rho_i * rho_i);
+    const double pi_term = pressure_term[i];
     Vec3 a = prm.gravity;
+    // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
+    // pair costs one division instead of three; this reassociates the sums at round-off level.
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       const double r2 = squaredNorm(xij);
-      const Vec3 grad = xij * W.derivativeOverR(std::sqrt(r2));
-      const double rho_j = f.density[j];
-      const double pressure = pi_term + f.pressure[j] / (rho_j * rho_j);
-      const double viscosity =
-          visc_fluid / (rho_i + rho_j) * approachTerm(vi - f.velocity[j], xij, r2, eps_h2);
-      a -= grad * (f.mass[j] * (pressure + viscosity));
+      const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const double b_ij = (rho_i + f.density[j]) * (r2 + eps_h2);
+      const double pressure = pi_term + pressure_term[j];
+      const double viscosity = -visc_fluid * approachingRate(vi - f.velocity[j], xij);
+      a -= xij * (dW.num * f.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
     }
     const double visc_b = visc_boundary / rho_i;
     const double mirrored = pi_term + f.pressure[i] * inv_rho0_sq;
     for (std::uint32_t k : state.boundary_neighbours.of(i)) {
       const Vec3 xib = xi - b.position[k];
       const double r2 = squaredNorm(xib);
-      const Vec3 grad = xib * W.derivativeOverR(std::sqrt(r2));
-      const double friction = visc_b * approachTerm(vi - b.velocity[k], xib, r2, eps_h2);
-      a -= grad * (b.psi[k] * (mirrored + friction));
+      const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const double soft_r2 = r2 + eps_h2;
+      const double friction = -visc_b * approachingRate(vi - b.velocity[k], xib);
+      a -= xib * (dW.num * b.psi[k] * (mirrored * soft_r2 + friction) / (dW.den * soft_r2));
     }
     f.acceleration[i] = a;
   }

@@ -13,8 +13,10 @@ void computeSummationDensity(SimulationState& state) {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i];
     double rho = 0.0;
-    for (std::uint32_t j : state.fluid_neighbours.of(i)) rho += f.mass[j] * W.value(norm(xi - f.position[j]));
-    for (std::uint32_t k : state.boundary_neighbours.of(i)) rho += b.psi[k] * W.value(norm(xi - b.position[k]));
+    for (std::uint32_t j : state.fluid_neighbours.of(i))
+      rho += f.mass[j] * W.value(norm(xi - f.position[j]));
+    for (std::uint32_t k : state.boundary_neighbours.of(i))
+      rho += b.psi[k] * W.value(norm(xi - b.position[k]));
     f.density[i] = rho;
   }
 }

@@ -12,8 +12,9 @@ double taitPressure(double density, const SphParameters& params) {
       params.rest_density * params.speed_of_sound * params.speed_of_sound / params.tait_exponent;
   const double ratio = density / params.rest_density;
   // gamma = 7 is the common case: repeated squaring is exact and much cheaper than std::pow.
-  const double powered = params.tait_exponent == 7.0 ? ratio * ratio * ratio * ratio * ratio * ratio * ratio
-                                                     : std::pow(ratio, params.tait_exponent);
+  const double powered = params.tait_exponent == 7.0
+                             ? ratio * ratio * ratio * ratio * ratio * ratio * ratio
+                             : std::pow(ratio, params.tait_exponent);
   const double p = stiffness * (powered - 1.0);
   return params.clamp_negative_pressure ? std::max(p, 0.0) : p;
 }

@@ -25,8 +25,8 @@ void chooseTimeStep(SimulationState& state) {
   s.max_acceleration = std::sqrt(a2_max);
   s.max_density_ratio = rho_max / state.sph.rest_density;
   s.dt_cfl = tp.cfl * h / (state.sph.speed_of_sound + s.max_speed);
-  s.dt_force = s.max_acceleration > 0.0 ? tp.force_factor * std::sqrt(h / s.max_acceleration)
-                                        : tp.max_dt;
+  s.dt_force =
+      s.max_acceleration > 0.0 ? tp.force_factor * std::sqrt(h / s.max_acceleration) : tp.max_dt;
   const double bound = std::min(s.dt_cfl, s.dt_force);
   if (tp.adaptive) {
     state.dt = std::min(bound, tp.max_dt);

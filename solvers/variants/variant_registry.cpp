@@ -7,7 +7,8 @@ namespace wake {
 
 void VariantRegistry::add(VariantInfo info) {
   for (const VariantInfo& v : variants_)
-    if (v.name == info.name) throw std::invalid_argument("variant '" + info.name + "' registered twice");
+    if (v.name == info.name)
+      throw std::invalid_argument("variant '" + info.name + "' registered twice");
   variants_.push_back(std::move(info));
 }
 

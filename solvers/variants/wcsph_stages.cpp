@@ -3,7 +3,9 @@
 #include "core/fault_check.h"
 #include "core/simulation_state.h"
 #include "sph/akinci_boundary.h"
+#include "sph/channel_flow_stages.h"
 #include "sph/neighbour_update.h"
+#include "sph/obstacle_motion.h"
 #include "sph/pressure_viscosity_forces.h"
 #include "sph/summation_density.h"
 #include "sph/symplectic_euler.h"
@@ -12,26 +14,32 @@
 
 namespace wake {
 
-void appendSphForceStages(Pipeline& p) {
+void appendSphForceStages(Pipeline& p, const SimulationState& state) {
+  if (!state.moving_bodies.empty())
+    p.append({"obstacle motion", TimingColumn::kCollisionDetection, moveObstacles});
   p.append({"neighbour search", TimingColumn::kSphSolver, updateFluidNeighbours});
-  p.append({"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
+  p.append(
+      {"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
   p.append({"density", TimingColumn::kSphSolver, computeSummationDensity});
   p.append({"equation of state", TimingColumn::kSphSolver, computeTaitPressure});
-  p.append({"pressure and viscosity forces", TimingColumn::kSphSolver,
-            computePressureViscosityForces});
+  p.append(
+      {"pressure and viscosity forces", TimingColumn::kSphSolver, computePressureViscosityForces});
 }
 
-void appendSphIntegrationStages(Pipeline& p) {
+void appendSphIntegrationStages(Pipeline& p, const SimulationState& state) {
+  if (state.channel) p.append({"channel buffers", TimingColumn::kSphSolver, driveChannelBuffers});
   p.append({"time step", TimingColumn::kSphSolver, chooseTimeStep});
   p.append({"integration", TimingColumn::kSphSolver, integrateSymplecticEuler});
+  if (state.channel)
+    p.append({"inflow and outflow", TimingColumn::kSphSolver, exchangeChannelLiquid});
   p.append({"fault check", TimingColumn::kSphSolver,
             [](SimulationState& s) { checkForFaults(s, s.fault_limits); }});
 }
 
-Pipeline makeWcsphPipeline(SimulationState& /*state*/) {
+Pipeline makeWcsphPipeline(SimulationState& state) {
   Pipeline p;
-  appendSphForceStages(p);
-  appendSphIntegrationStages(p);
+  appendSphForceStages(p, state);
+  appendSphIntegrationStages(p, state);
   return p;
 }
 

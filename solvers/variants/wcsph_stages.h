@@ -6,11 +6,16 @@
 #include "core/pipeline.h"
 
 namespace wake {
+struct SimulationState;
+}
 
-// neighbour search, boundary neighbourhoods, density, equation of state, forces.
-void appendSphForceStages(Pipeline& pipeline);
-// time step, symplectic Euler, fault check.
-void appendSphIntegrationStages(Pipeline& pipeline);
+namespace wake {
+
+// [obstacle motion,] neighbour search, boundary neighbourhoods, density, equation of state,
+// forces. Stages a scene does not need (no moving obstacle) are left out.
+void appendSphForceStages(Pipeline& pipeline, const SimulationState& state);
+// [channel buffers,] time step, symplectic Euler, [inflow and outflow,] fault check.
+void appendSphIntegrationStages(Pipeline& pipeline, const SimulationState& state);
 
 // Plain WCSPH: the two groups above, nothing in between.
 Pipeline makeWcsphPipeline(SimulationState& state);

@@ -1,3 +1,3 @@
 wake_add_gtest(core_tests
-  SOURCES cubic_spline_kernel_test.cpp neighbour_search_test.cpp
+  SOURCES cubic_spline_kernel_test.cpp neighbour_search_test.cpp prescribed_path_test.cpp
   LIBS wake_core)

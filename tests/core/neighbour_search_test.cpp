@@ -19,11 +19,13 @@ std::vector<std::vector<std::uint32_t>> bruteForce(const std::vector<Vec3>& quer
   std::vector<std::vector<std::uint32_t>> out(queries.size());
   for (std::size_t q = 0; q < queries.size(); ++q)
     for (std::size_t p = 0; p < points.size(); ++p)
-      if (squaredNorm(points[p] - queries[q]) < r * r) out[q].push_back(static_cast<std::uint32_t>(p));
+      if (squaredNorm(points[p] - queries[q]) < r * r)
+        out[q].push_back(static_cast<std::uint32_t>(p));
   return out;
 }
 
-void expectSameSets(const NeighbourLists& got, const std::vector<std::vector<std::uint32_t>>& want) {
+void expectSameSets(const NeighbourLists& got,
+                    const std::vector<std::vector<std::uint32_t>>& want) {
   ASSERT_EQ(got.queryCount(), want.size());
   std::size_t pairs = 0;
   for (std::size_t q = 0; q < want.size(); ++q) {

@@ -16,12 +16,16 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 MODULE_DIR = Path(os.environ.get("WAKE_PYTHON_DIR", REPO / "build" / "python"))
-WAKE_RUN = Path(os.environ.get("WAKE_RUN", MODULE_DIR.parent / "experiments" / "runner" / "wake-run"))
+WAKE_RUN = Path(
+    os.environ.get("WAKE_RUN", MODULE_DIR.parent / "experiments" / "runner" / "wake-run"))
 SCENES = REPO / "experiments" / "scenes"
 DAM_BREAK = SCENES / "dam_break_quick.json"
 
 sys.path.insert(0, str(MODULE_DIR))
-wake = pytest.importorskip("wake")
+if os.environ.get("WAKE_REQUIRE_MODULE"):  # scripts/test.sh: a missing module is a failure
+    import wake  # noqa: E402
+else:
+    wake = pytest.importorskip("wake")
 
 
 def last_frame(path):
@@ -48,7 +52,8 @@ def cli_run(tmp_path_factory):
         pytest.skip(f"wake-run not built at {WAKE_RUN} (set WAKE_RUN)")
     out = tmp_path_factory.mktemp("cli") / "dam_break_quick.h5"
     subprocess.run(
-        [str(WAKE_RUN), str(DAM_BREAK), "--steps", "20", "--threads", "2", "--out", str(out), "--quiet"],
+        [str(WAKE_RUN), str(DAM_BREAK), "--steps", "20", "--threads", "2", "--out", str(out),
+         "--quiet"],
         check=True,
     )
     return out
@@ -151,6 +156,25 @@ def test_simulation_fault_is_a_runtime_error():
     assert issubclass(wake.SimulationFault, RuntimeError)
 
 
+def test_fixed_step_beyond_the_cfl_bound_raises_simulation_fault():
+    scene = json.loads(DAM_BREAK.read_text())
+    scene["time"] = {"mode": "fixed", "dt": 0.01}
+    sim = wake.Simulation(scene)
+    with pytest.raises(wake.SimulationFault):
+        sim.step()
+
+
+def test_write_raises_simulation_fault_and_keeps_the_file(tmp_path):
+    scene = json.loads(DAM_BREAK.read_text())
+    scene["faults"] = {"max_speed": 1e-6}  # gravity exceeds it in the first step
+    sim = wake.Simulation(scene)
+    with pytest.raises(wake.SimulationFault, match="step"):
+        sim.write(tmp_path / "fault.h5", steps=5)
+    with h5py.File(tmp_path / "fault.h5", "r") as f:
+        assert f.attrs["status"] == "fault"
+        assert len(f["frames"]) == 1  # the initial frame, the last good one
+
+
 def ring(radius, count):
     angle = 2.0 * np.pi * np.arange(count) / count
     return np.column_stack([radius * np.cos(angle), radius * np.sin(angle), np.zeros(count)])
@@ -177,7 +201,8 @@ def test_ring_axis_velocity_converges_at_second_order(method):
 def test_induced_velocity_sums_filaments_in_one_node_array():
     a, b = ring(1.0, 32), ring(0.5, 16) + [0.0, 0.0, 0.3]
     points = np.array([[0.1, 0.2, 0.0], [0.0, 0.0, 1.0]])
-    both = wake.induced_velocity(points, np.vstack([a, b]), [(0, 32, 1.0, 0.1), (32, 16, -0.5, 0.05)])
+    both = wake.induced_velocity(points, np.vstack([a, b]),
+                                 [(0, 32, 1.0, 0.1), (32, 16, -0.5, 0.05)])
     one = wake.induced_velocity(points, a, [(0, 32, 1.0, 0.1)])
     two = wake.induced_velocity(points, b, [(0, 16, -0.5, 0.05)])
     np.testing.assert_allclose(both, one + two, rtol=1e-12, atol=1e-15)

@@ -6,9 +6,13 @@ target_compile_definitions(runner_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
 # The physics checks of whole scenes against exact answers.
 wake_add_gtest(scene_physics_tests
-  SOURCES hydrostatic_tank_test.cpp dam_break_test.cpp
+  SOURCES hydrostatic_tank_test.cpp dam_break_test.cpp obstacle_scenes_test.cpp
   LIBS wake_runner LABELS physics)
 target_compile_definitions(scene_physics_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
+
+# Every scene file x every variant, a few steps each.
+wake_add_gtest(all_scenes_tests SOURCES all_scenes_test.cpp LIBS wake_runner LABELS scenes)
+target_compile_definitions(all_scenes_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
 # The command line: variant listing, help, and exit code 2 with a named key on bad input.
 add_test(NAME wake_run_lists_variants COMMAND wake-run --list-variants)

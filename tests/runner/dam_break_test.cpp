@@ -13,7 +13,9 @@
 namespace wake {
 namespace {
 
-double totalMass(const FluidParticles& f) { return std::accumulate(f.mass.begin(), f.mass.end(), 0.0); }
+double totalMass(const FluidParticles& f) {
+  return std::accumulate(f.mass.begin(), f.mass.end(), 0.0);
+}
 
 TEST(DamBreak, RunsToItsEndWithoutAParticleEscaping) {
   SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));

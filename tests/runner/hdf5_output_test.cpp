@@ -29,7 +29,8 @@ hsize_t rowsOf(const H5::H5File& f, const std::string& path) {
 }
 
 TEST(Hdf5Output, WritesMetadataStepsFramesAndBoundary) {
-  const std::string path = (std::filesystem::temp_directory_path() / "wake_output_test.h5").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "wake_output_test.h5").string();
   SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
   {
@@ -63,7 +64,8 @@ TEST(Hdf5Output, FixedStepBeyondTheCflBoundStopsWithTheLastGoodFrame) {
   SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
   scene.time_step.adaptive = false;
   // The CFL bound at rest is 0.4 h / c = 5.7e-4 s; twice that must be refused at once.
-  scene.time_step.fixed_dt = 2.0 * scene.time_step.cfl * scene.sph.support_radius / scene.sph.speed_of_sound;
+  scene.time_step.fixed_dt =
+      2.0 * scene.time_step.cfl * scene.sph.support_radius / scene.sph.speed_of_sound;
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
   {
     Hdf5Output out(path, sim, "test");
@@ -83,7 +85,8 @@ TEST(Hdf5Output, FixedStepBeyondTheCflBoundStopsWithTheLastGoodFrame) {
 TEST(Hdf5Output, FixedStepBelowTheCflBoundRuns) {
   SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
   scene.time_step.adaptive = false;
-  scene.time_step.fixed_dt = 0.9 * scene.time_step.cfl * scene.sph.support_radius / scene.sph.speed_of_sound;
+  scene.time_step.fixed_dt =
+      0.9 * scene.time_step.cfl * scene.sph.support_radius / scene.sph.speed_of_sound;
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
   for (int k = 0; k < 100; ++k) ASSERT_NO_THROW(sim.step());
 }

@@ -5,9 +5,9 @@
 // particles happen to be.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 
 #include "runner/scene_config.h"
 #include "runner/simulation.h"

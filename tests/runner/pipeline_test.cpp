@@ -27,7 +27,8 @@ TEST(VariantRegistry, KnowsWcsphAndRejectsUnknownNames) {
 }
 
 TEST(Pipeline, WcsphHasNoWakeOrSurfaceTensionStagesAndTimesAddUp) {
-  Simulation sim(loadSceneFile(test::scenePath("dam_break_quick")), "wcsph", makeDefaultRegistry(), 2);
+  Simulation sim(loadSceneFile(test::scenePath("dam_break_quick")), "wcsph", makeDefaultRegistry(),
+                 2);
   for (const Stage& s : sim.pipeline().stages()) {
     EXPECT_NE(s.column, TimingColumn::kTurbulentWakeSynthesis) << s.name;
     EXPECT_NE(s.column, TimingColumn::kSurfaceTension) << s.name;

@@ -28,7 +28,10 @@ std::string errorOf(const nlohmann::json& doc) {
 }
 
 TEST(SceneLoader, ReadsEveryShippedScene) {
-  for (const char* name : {"hydrostatic_quick", "hydrostatic_large", "dam_break_quick", "dam_break_large"}) {
+  for (const char* name :
+       {"hydrostatic_quick", "hydrostatic_large", "dam_break_quick", "dam_break_large",
+        "cylinder_static_quick", "cylinder_static_paper", "bunny_quick", "bunny_paper",
+        "cylinder_moving_quick", "cylinder_moving_paper"}) {
     SceneConfig s = loadSceneFile(test::scenePath(name));
     EXPECT_EQ(s.name, name);
     EXPECT_LT(s.sph.spacing, s.sph.support_radius);
@@ -55,7 +58,8 @@ TEST(SceneLoader, UnknownKeySuggestsTheClosestKnownKey) {
 TEST(SceneLoader, OutOfRangeValuesNameKeyAndRange) {
   nlohmann::json doc = minimalScene();
   doc["discretisation"]["support_radius"] = -1.0;
-  EXPECT_NE(errorOf(doc).find("'discretisation.support_radius': must be in (0, inf)"), std::string::npos)
+  EXPECT_NE(errorOf(doc).find("'discretisation.support_radius': must be in (0, inf)"),
+            std::string::npos)
       << errorOf(doc);
   doc = minimalScene();
   doc["discretisation"]["spacing"] = 0.1;  // spacing >= h
@@ -81,7 +85,8 @@ TEST(SceneLoader, WrongTypesAreRejected) {
 TEST(SceneLoader, GeometryMustBeConsistent) {
   nlohmann::json doc = minimalScene();
   doc["liquid_blocks"][0]["max"] = {2.0, 0.5, 0.5};
-  EXPECT_NE(errorOf(doc).find("'liquid_blocks[0].min': the block must lie inside"), std::string::npos)
+  EXPECT_NE(errorOf(doc).find("'liquid_blocks[0].min': the block must lie inside"),
+            std::string::npos)
       << errorOf(doc);
   doc = minimalScene();
   doc["tank"]["max"] = {1, 0, 1};
@@ -89,6 +94,34 @@ TEST(SceneLoader, GeometryMustBeConsistent) {
   doc = minimalScene();
   doc.erase("liquid_blocks");
   EXPECT_NE(errorOf(doc).find("'liquid_blocks': is required"), std::string::npos);
+}
+
+TEST(SceneLoader, ObstacleAndChannelErrorsNameTheKey) {
+  nlohmann::json doc = minimalScene();
+  doc["obstacles"] = {
+      {{"shape", "mesh"}, {"file", "no_such_mesh.off"}, {"position", {0.5, 0.5, 0}}}};
+  EXPECT_NE(errorOf(doc).find("'obstacles[0].file': mesh file"), std::string::npos) << errorOf(doc);
+  doc = minimalScene();
+  doc["obstacles"] = {{{"radius", 0.1}, {"height", 0.5}, {"position", {5, 0.5, 0}}}};
+  EXPECT_NE(errorOf(doc).find("'obstacles[0].position': the obstacle must be placed inside"),
+            std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["obstacles"] = {
+      {{"radius", 0.1},
+       {"height", 0.5},
+       {"position", {0.5, 0.5, 0}},
+       {"motion", {{"type", "path"}, {"waypoints", {{{"time", 1.0}, {"offset", {0, 0, 0}}}}}}}}};
+  EXPECT_NE(errorOf(doc).find("'obstacles[0].motion.waypoints': a path needs at least 2"),
+            std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["channel"] = {{"speed", 1.0}, {"depth", 0.5}};
+  EXPECT_NE(errorOf(doc).find("a channel needs tank.open_faces"), std::string::npos)
+      << errorOf(doc);
+  doc = minimalScene();
+  doc["tank"]["open_faces"] = {"top"};
+  EXPECT_NE(errorOf(doc).find("'tank.open_faces': entries must be one of"), std::string::npos);
 }
 
 TEST(SceneLoader, MissingOrBrokenFileIsNamed) {
