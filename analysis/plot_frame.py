@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import save_figure  # noqa: E402
 from wake_results import read_run  # noqa: E402
 
 
@@ -34,10 +35,7 @@ def plot(path, frame: int, png: Path):
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
     ax.set_title(f"{run.scene} / {run.variant}: t = {float(fr['time']):.3f} s, {len(x)} liquid particles")
-    fig.tight_layout()
-    png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    save_figure(fig, png)
 
 
 def main(argv=None):

@@ -15,6 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import save_figure  # noqa: E402
 from wake_results import TABLE1_COLUMNS, read_run  # noqa: E402
 
 
@@ -35,10 +36,7 @@ def plot(paths, png: Path, window: int = 20):
         ax.set_ylabel(f"ms per step ({window}-step mean)")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
-    fig.tight_layout()
-    png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    save_figure(fig, png)
 
 
 def main(argv=None):

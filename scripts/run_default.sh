@@ -1,25 +1,34 @@
 #!/usr/bin/env bash
-# The default experiment, small enough for a laptop: the quick dam break with every registered
-# variant on 2 threads, then its timing table (Markdown, CSV, LaTeX) and figures, in results/default/.
+# The default experiment, small enough for a laptop: the quick versions of the paper's three
+# scenes (static cylinder, bunny, moving cylinder) with every registered variant, 2 simulated
+# seconds each on 2 threads, then the timing tables (Table 1 beside the paper's, all runs) and
+# figures (Figure 7, step times, last frames) in results/default/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WAKE_BUILD_DIR:-$root/build}
 out=${WAKE_RESULTS_DIR:-$root/results/default}
 threads=${WAKE_THREADS:-2}
+sim_time=${WAKE_DEFAULT_TIME:-2}
 bash "$root/scripts/setup.sh"
 WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 
 mkdir -p "$out"
 runs=()
-for variant in $("$build/experiments/runner/wake-run" --list-variants); do
-  h5="$out/dam_break_quick_${variant}.h5"
-  "$build/experiments/runner/wake-run" "$root/experiments/scenes/dam_break_quick.json" \
-    --variant "$variant" --threads "$threads" --out "$h5"
-  runs+=("$h5")
+for scene in cylinder_static_quick bunny_quick cylinder_moving_quick; do
+  for variant in $("$build/experiments/runner/wake-run" --list-variants); do
+    h5="$out/${scene}_${variant}.h5"
+    "$build/experiments/runner/wake-run" "$root/experiments/scenes/$scene.json" \
+      --variant "$variant" --threads "$threads" --time "$sim_time" --out "$h5"
+    runs+=("$h5")
+  done
 done
-/usr/bin/python3 "$root/analysis/stage_table.py" "${runs[@]}" --out "$out/table"
-/usr/bin/python3 "$root/analysis/plot_step_times.py" "${runs[@]}" --png "$out/step_times.png"
+py=/usr/bin/python3
+$py "$root/analysis/stage_table.py" "${runs[@]}" --out "$out/timings"
+$py "$root/paper_figures/table1.py" "$out" --scene bunny_quick --out "$out/table1"
+$py "$root/paper_figures/fig7_performance.py" "$out" --size quick --png "$out/fig7_quick.png"
+$py "$root/analysis/plot_step_times.py" "${runs[@]}" --png "$out/step_times.png"
 for h5 in "${runs[@]}"; do
-  /usr/bin/python3 "$root/analysis/plot_frame.py" "$h5" --frame -1 --png "${h5%.h5}_last_frame.png"
+  $py "$root/analysis/plot_frame.py" "$h5" --frame -1 --png "${h5%.h5}_last_frame.png"
 done
-echo "run_default: results in $out (table.md/.csv/.tex, step_times.png, *_last_frame.png, *.h5 + *.xmf)"
+echo "run_default: results in $out: table1.md/.csv/.tex (bunny, beside the paper), timings.md/.csv/.tex"
+echo "  (every run), fig7_quick.png, step_times.png, *_last_frame.png, *.h5 + *.xmf"

@@ -1,7 +1,6 @@
 """The timing table on synthetic runs with known medians, and the readers on a real wake-run file."""
 from __future__ import annotations
 
-import json
 import math
 import os
 import subprocess
@@ -18,28 +17,10 @@ import plot_step_times  # noqa: E402
 import stage_table  # noqa: E402
 from wake_results import median_stage_ms, read_run  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from synthetic_runs import write_synthetic  # noqa: E402
+
 BUILD = Path(os.environ.get("WAKE_BUILD_DIR", ROOT / "build"))
-
-
-def write_synthetic(path, variant, columns, values, steps=50):
-    """A file in wake-run's layout whose column c holds values[c] * (1 + step % 3) ms."""
-    with h5py.File(path, "w") as f:
-        f.attrs["variant"] = variant
-        f.attrs["scene_name"] = "synthetic"
-        f.attrs["threads"] = 2
-        f.create_group("parameters").attrs["scene_json"] = json.dumps({"name": "synthetic"})
-        f.create_group("pipeline").attrs["stage_columns"] = columns
-        s = f.create_group("steps")
-        k = np.arange(1, steps + 1)
-        s["step"] = k.astype(float)
-        total = np.zeros(steps)
-        for c in stage_table.TABLE1_COLUMNS:
-            y = values.get(c, 0.0) * (1 + k % 3)
-            s[c + "_ms"] = y
-            total += y
-        s["total_ms"] = total
-        s["output_ms"] = np.zeros(steps)
-        f.create_group("frames")
 
 
 def test_table_reproduces_known_medians_and_overheads(tmp_path):
@@ -84,6 +65,8 @@ def test_reads_a_real_run_and_plots_it(tmp_path):
     last = run.frame(-1)
     assert last["positions"].shape == (run.attrs["initial_liquid_count"], 3)
     assert np.all(np.diff(last["id"].astype(np.int64)) == 1)  # frames are sorted by id
+    assert last["step"] == 30 and last["time"] == pytest.approx(run.steps["time"][-1])
+    assert last["liquid_inside_obstacles"] == 0
     m = median_stage_ms(run, warmup=10)
     assert m["sph_solver"] > 0 and math.isnan(m["turbulent_wake_synthesis"])
     plot_step_times.plot([out], tmp_path / "steps.png")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "method_params.h"
 #include "ring_cases.h"
 #include "ring_exact.h"
 
@@ -56,12 +57,7 @@ TEST_P(RingAxis, MatchesSingularFormulaAndCentreValueForThinCore) {
   EXPECT_NEAR(u[centre].z, centre_exact, 2e-5 * centre_exact);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, RingAxis,
-                         ::testing::Values(BiotSavartMethod::kMidpoint,
-                                           BiotSavartMethod::kExactSegment),
-                         [](const auto& param_info) {
-                           return std::string(toString(param_info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Methods, RingAxis, test::bothBiotSavartMethods(), test::methodTestName);
 
 }  // namespace
 }  // namespace wake

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "method_params.h"
 #include "ring_cases.h"
 #include "vortex/vortex_ring.h"
 
@@ -90,12 +91,7 @@ TEST_P(RingField, FiniteOnFilamentForVanishingCore) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, RingField,
-                         ::testing::Values(BiotSavartMethod::kMidpoint,
-                                           BiotSavartMethod::kExactSegment),
-                         [](const auto& param_info) {
-                           return std::string(toString(param_info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Methods, RingField, test::bothBiotSavartMethods(), test::methodTestName);
 
 }  // namespace
 }  // namespace wake

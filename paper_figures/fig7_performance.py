@@ -1,0 +1,80 @@
+"""Figure 7 rebuilt: time per step of each variant in the three scenes, stacked by Table 1 stage.
+
+    /usr/bin/python3 paper_figures/fig7_performance.py RESULTS_DIR --size quick --png fig7.png
+
+Scenes: cylinder_static_<size>, bunny_<size>, cylinder_moving_<size>; every variant found in
+RESULTS_DIR (files <scene>_<variant>.h5) is drawn, in the paper's order.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "analysis"))
+from figures import save_figure  # noqa: E402
+from paper_numbers import TABLE1  # noqa: E402
+from table1 import runs_for  # noqa: E402
+from wake_results import TABLE1_COLUMNS, median_stage_ms  # noqa: E402
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+SCENES = ("cylinder_static", "bunny", "cylinder_moving")
+TITLES = {"cylinder_static": "static cylinder", "bunny": "bunny", "cylinder_moving": "moving cylinder"}
+SHORT = {"wcsph": "WCSPH", "vortex_particle": "vortex particles", "filament": "filament",
+         "filament_st": "filament + ST"}
+
+
+def collect(results: Path, size: str, warmup: int):
+    """{scene: {variant: medians}} for the scenes that have runs."""
+    data = {}
+    for s in SCENES:
+        runs = runs_for(results, f"{s}_{size}")
+        if runs:
+            data[s] = {v: median_stage_ms(runs[v], warmup) for v in TABLE1 if v in runs}
+    if not data:
+        raise SystemExit(f"fig7: no runs of the three scenes ({size}) in {results}")
+    return data
+
+
+def plot(data, png: Path):
+    fig, ax = plt.subplots(figsize=(8, 4))
+    variants = [v for v in TABLE1 if any(v in d for d in data.values())]
+    tallest = 0.0
+    width = 0.8 / len(variants)
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, v in enumerate(variants):
+        x = np.arange(len(data)) + (k - (len(variants) - 1) / 2) * width
+        bottom = np.zeros(len(data))
+        for c_idx, c in enumerate(TABLE1_COLUMNS):
+            h = np.array([np.nan_to_num(d.get(v, {}).get(c, 0.0)) for d in data.values()])
+            ax.bar(x, h, width, bottom=bottom, color=colours[c_idx], edgecolor="black", linewidth=0.4,
+                   label=c.replace("_", " ") if k == 0 else None)
+            bottom += h
+        for xi, total in zip(x, bottom):
+            ax.text(xi, total * 1.01, SHORT[v], ha="center", va="bottom", fontsize=7, rotation=90)
+        tallest = max(tallest, float(bottom.max()))
+    ax.set_xticks(np.arange(len(data)), [TITLES[s] for s in data])
+    ax.set_ylabel("ms per step (median)")
+    ax.set_title("Time per step of each variant (Figure 7)")
+    ax.set_ylim(0, 1.45 * tallest)  # room for the variant labels and the legend
+    ax.legend(fontsize=8, loc="upper left", ncol=2)
+    save_figure(fig, png)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", type=Path)
+    ap.add_argument("--size", default="quick", choices=["quick", "paper"])
+    ap.add_argument("--warmup", type=int, default=10)
+    ap.add_argument("--png", type=Path, default=None)
+    a = ap.parse_args(argv)
+    plot(collect(a.results, a.size, a.warmup), a.png or a.results / f"fig7_{a.size}.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,85 @@
+"""Table 1 rebuilt: median ms per step and stage of each variant on one scene, beside the paper's.
+
+    /usr/bin/python3 paper_figures/table1.py RESULTS_DIR --scene bunny_paper --out RESULTS_DIR/table1
+
+RESULTS_DIR holds <scene>_<variant>.h5 files written by wake-run. Writes .md, .csv and .tex. Since
+the hardware differs, the comparable numbers are the overheads: each variant's total over the
+WCSPH total, measured here and in the paper, side by side.
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "analysis"))
+from paper_numbers import TABLE1  # noqa: E402
+from wake_results import TABLE1_COLUMNS, median_stage_ms, read_run  # noqa: E402
+
+COLUMNS = list(TABLE1_COLUMNS) + ["total"]
+HEADERS = ["method", "source"] + ["SPH solver", "collision detection", "turbulent wake synthesis",
+                                  "surface tension", "total", "x WCSPH"]
+
+
+def runs_for(results: Path, scene: str):
+    """{variant: Run} of the files named <scene>_<variant>.h5 whose metadata agree."""
+    out = {}
+    for p in sorted(results.glob(f"{scene}_*.h5")):
+        run = read_run(p)
+        if run.scene == scene:
+            out[run.variant] = run
+    return out
+
+
+def build_rows(results: Path, scene: str, warmup: int):
+    runs = runs_for(results, scene)
+    if not runs:
+        raise SystemExit(f"table1: no {scene}_*.h5 in {results}")
+    measured = {v: median_stage_ms(r, warmup) for v, r in runs.items()}
+    base_here = measured.get("wcsph", {}).get("total", math.nan)
+    base_paper = TABLE1["wcsph"][1]["total"]
+    rows = []
+    for variant, (label, paper) in TABLE1.items():
+        if variant in measured:
+            m = measured[variant]
+            rows.append([label, f"here ({variant})"] + [m[c] for c in COLUMNS] + [m["total"] / base_here])
+        rows.append([label, "paper"] + [math.nan if paper[c] is None else paper[c] for c in COLUMNS] +
+                    [paper["total"] / base_paper])
+    return rows
+
+
+def fmt(v):
+    if isinstance(v, float):
+        return "-" if math.isnan(v) else f"{v:.2f}"
+    return str(v)
+
+
+def write(rows, prefix: Path):
+    prefix.parent.mkdir(parents=True, exist_ok=True)
+    md = ["| " + " | ".join(HEADERS) + " |", "|" + "---|" * len(HEADERS)]
+    md += ["| " + " | ".join(fmt(v) for v in r) + " |" for r in rows]
+    prefix.with_suffix(".md").write_text("\n".join(md) + "\n")
+    with open(prefix.with_suffix(".csv"), "w", newline="") as f:
+        csv.writer(f).writerows([HEADERS] + rows)
+    tex = ["\\begin{tabular}{ll" + "r" * (len(HEADERS) - 2) + "}", " & ".join(HEADERS) + " \\\\", "\\hline"]
+    tex += [" & ".join(fmt(v).replace("_", "\\_") for v in r) + " \\\\" for r in rows]
+    prefix.with_suffix(".tex").write_text("\n".join(tex + ["\\end{tabular}"]) + "\n")
+    return "\n".join(md)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", type=Path)
+    ap.add_argument("--scene", default="bunny_paper")
+    ap.add_argument("--warmup", type=int, default=10)
+    ap.add_argument("--out", type=Path, default=None)
+    a = ap.parse_args(argv)
+    print(write(build_rows(a.results, a.scene, a.warmup), a.out or a.results / "table1"))
+
+
+if __name__ == "__main__":
+    main()

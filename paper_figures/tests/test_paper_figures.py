@@ -1,0 +1,55 @@
+"""Table 1 and Figure 7 from synthetic results folders with known medians."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "paper_figures"))
+sys.path.insert(0, str(ROOT / "analysis" / "tests"))
+import fig7_performance  # noqa: E402
+import table1  # noqa: E402
+from synthetic_runs import write_synthetic  # noqa: E402
+
+WCSPH = (["sph_solver", "collision_detection"], {"sph_solver": 10.0, "collision_detection": 1.0})
+FILAMENT_ST = (["sph_solver", "collision_detection", "turbulent_wake_synthesis", "surface_tension"],
+               {"sph_solver": 10.0, "collision_detection": 1.0, "turbulent_wake_synthesis": 7.0,
+                "surface_tension": 3.0})
+
+
+def make_results(folder: Path, size="quick"):
+    for scene in ("cylinder_static", "bunny", "cylinder_moving"):
+        name = f"{scene}_{size}"
+        write_synthetic(folder / f"{name}_wcsph.h5", "wcsph", *WCSPH, scene=name)
+        write_synthetic(folder / f"{name}_filament_st.h5", "filament_st", *FILAMENT_ST, scene=name)
+
+
+def test_table1_puts_measured_medians_beside_the_paper(tmp_path):
+    make_results(tmp_path)
+    rows = table1.build_rows(tmp_path, "bunny_quick", warmup=5)
+    by = {(r[0], r[1]): r for r in rows}
+    here = by[("Our method", "here (filament_st)")]
+    assert here[2:7] == pytest.approx([20.0, 2.0, 14.0, 6.0, 42.0])
+    assert here[7] == pytest.approx(42.0 / 22.0)
+    paper = by[("Our method", "paper")]
+    assert paper[6] == 451.5 and paper[7] == pytest.approx(451.5 / 220.1)
+    assert ("Vortex particle method", "paper") in by  # paper rows stay even without a run
+    md = table1.write(rows, tmp_path / "t1")
+    assert "| WCSPH | here (wcsph) | 20.00 | 2.00 | - | - | 22.00 | 1.00 |" in md
+    assert (tmp_path / "t1.tex").exists() and (tmp_path / "t1.csv").exists()
+
+
+def test_figure7_draws_the_three_scenes(tmp_path):
+    make_results(tmp_path)
+    data = fig7_performance.collect(tmp_path, "quick", warmup=5)
+    assert list(data) == ["cylinder_static", "bunny", "cylinder_moving"]
+    assert data["bunny"]["filament_st"]["total"] == pytest.approx(42.0)
+    fig7_performance.plot(data, tmp_path / "fig7.png")
+    assert (tmp_path / "fig7.png").stat().st_size > 10_000
+
+
+def test_missing_results_are_a_clear_error(tmp_path):
+    with pytest.raises(SystemExit, match="no bunny_paper"):
+        table1.build_rows(tmp_path, "bunny_paper", warmup=5)
