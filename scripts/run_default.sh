@@ -12,16 +12,10 @@ sim_time=${WAKE_DEFAULT_TIME:-2}
 bash "$root/scripts/setup.sh"
 WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 
-mkdir -p "$out"
-runs=()
-for scene in cylinder_static_quick bunny_quick cylinder_moving_quick; do
-  for variant in $("$build/experiments/runner/wake-run" --list-variants); do
-    h5="$out/${scene}_${variant}.h5"
-    "$build/experiments/runner/wake-run" "$root/experiments/scenes/$scene.json" \
-      --variant "$variant" --threads "$threads" --time "$sim_time" --out "$h5"
-    runs+=("$h5")
-  done
-done
+# Runs already completed in $out are skipped (delete the folder to start afresh).
+/usr/bin/python3 "$root/experiments/matrix/run_matrix.py" --scenes quick --out "$out" \
+  --threads "$threads" --time "$sim_time"
+runs=("$out"/cylinder_static_quick_*.h5 "$out"/bunny_quick_*.h5 "$out"/cylinder_moving_quick_*.h5)
 py=/usr/bin/python3
 $py "$root/analysis/stage_table.py" "${runs[@]}" --out "$out/timings"
 $py "$root/paper_figures/table1.py" "$out" --scene bunny_quick --out "$out/table1"

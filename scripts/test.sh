@@ -10,7 +10,7 @@ WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 status=0
 ctest --test-dir "$build" -j "$(nproc)" --output-on-failure --timeout 900 || status=1
 
-python_tests=("$root/analysis/tests" "$root/paper_figures/tests")
+python_tests=("$root/analysis/tests" "$root/paper_figures/tests" "$root/experiments/matrix/tests")
 [[ -d "$root/tests/python" ]] && python_tests+=("$root/tests/python")
 WAKE_BUILD_DIR="$build" WAKE_PYTHON_DIR="$build/python" WAKE_REQUIRE_MODULE=1 \
   /usr/bin/python3 -m pytest -q -p no:cacheprovider "${python_tests[@]}" || status=1
