@@ -9,6 +9,7 @@ packages=(
   libhdf5-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest
+  python3-distributed
   libcgal-demo
 )
 

@@ -14,10 +14,10 @@ import argparse
 import os
 import subprocess
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
-import h5py
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from executors import Job, execute, is_complete  # noqa: E402,F401
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "experiments" / "scenes"
@@ -25,16 +25,6 @@ SCENE_SETS = {
     "quick": ["cylinder_static_quick", "bunny_quick", "cylinder_moving_quick"],
     "paper": ["cylinder_static_paper", "bunny_paper", "cylinder_moving_paper"],
 }
-
-
-@dataclass(frozen=True)
-class RunSpec:
-    scene: str
-    variant: str
-
-    @property
-    def name(self) -> str:
-        return f"{self.scene}_{self.variant}"
 
 
 def default_wake_run() -> Path:
@@ -57,38 +47,13 @@ def expand_scenes(names: list[str]) -> list[str]:
     return scenes
 
 
-def is_complete(h5: Path) -> bool:
-    try:
-        with h5py.File(h5, "r") as f:
-            status = f.attrs.get("status", b"")
-            return (status.decode() if isinstance(status, bytes) else str(status)) == "completed"
-    except (OSError, KeyError):
-        return False  # missing, half-written or unreadable: run it (again)
-
-
-def command(spec: RunSpec, out: Path, wake_run: Path, threads: int, steps, sim_time) -> list[str]:
-    cmd = [str(wake_run), str(SCENES / f"{spec.scene}.json"), "--variant", spec.variant,
-           "--threads", str(threads), "--out", str(out / f"{spec.name}.h5"), "--quiet"]
+def matrix_jobs(scenes, variants, threads: int, steps=None, sim_time=None) -> list[Job]:
+    args = ["--threads", str(threads)]
     if steps:
-        cmd += ["--steps", str(steps)]
+        args += ["--steps", str(steps)]
     if sim_time:
-        cmd += ["--time", str(sim_time)]
-    return cmd
-
-
-def run_one(spec: RunSpec, out: Path, wake_run: Path, threads: int, steps, sim_time) -> tuple[RunSpec, int]:
-    """Runs one wake-run process; its stdout and stderr go to <name>.log. Returns the exit code."""
-    with open(out / f"{spec.name}.log", "w") as log:
-        rc = subprocess.run(command(spec, out, wake_run, threads, steps, sim_time), stdout=log,
-                            stderr=subprocess.STDOUT).returncode
-    return spec, rc
-
-
-def plan(scenes, variants, out: Path):
-    """(to_run, skipped) run specs; skipped ones already completed."""
-    specs = [RunSpec(s, v) for s in scenes for v in variants]
-    done = [s for s in specs if is_complete(out / f"{s.name}.h5")]
-    return [s for s in specs if s not in done], done
+        args += ["--time", str(sim_time)]
+    return [Job(f"{s}_{v}", str(SCENES / f"{s}.json"), v, tuple(args)) for s in scenes for v in variants]
 
 
 def main(argv=None) -> int:
@@ -100,22 +65,11 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=None)
     ap.add_argument("--time", type=float, default=None, help="simulated seconds per run")
     ap.add_argument("--wake-run", type=Path, default=default_wake_run())
+    ap.add_argument("--scheduler", default=None, help="Dask scheduler address; default: run locally")
     a = ap.parse_args(argv)
-    a.out.mkdir(parents=True, exist_ok=True)
     variants = a.variants or list_variants(a.wake_run)
-    to_run, done = plan(expand_scenes(a.scenes), variants, a.out)
-    for s in done:
-        print(f"run_matrix: {s.name}: completed earlier, skipped")
-    failed = []
-    for spec in to_run:
-        print(f"run_matrix: {spec.name} ...", flush=True)
-        _, rc = run_one(spec, a.out, a.wake_run, a.threads, a.steps, a.time)
-        if rc != 0:
-            failed.append(spec)
-            log = (a.out / f"{spec.name}.log").read_text()
-            print(f"run_matrix: {spec.name} FAILED (exit {rc}); log:\n{log}", file=sys.stderr)
-    print(f"run_matrix: {len(to_run) - len(failed)} run, {len(done)} skipped, {len(failed)} failed")
-    return 1 if failed else 0
+    jobs = matrix_jobs(expand_scenes(a.scenes), variants, a.threads, a.steps, a.time)
+    return 1 if execute(jobs, a.out, a.wake_run, a.scheduler) else 0
 
 
 if __name__ == "__main__":
