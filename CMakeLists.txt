@@ -14,6 +14,7 @@ option(WAKE_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(WAKE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WAKE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(WAKE_BUILD_PYTHON "Build the pybind11 module 'wake'" ON)
+option(WAKE_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see scripts/fuzz_smoke.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WakeWarnings)
@@ -26,6 +27,16 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 if(WAKE_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(WAKE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WAKE_BUILD_FUZZERS needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every library the fuzzer links is instrumented for coverage and checked by the sanitizers;
+  # undefined behaviour aborts instead of printing and going on.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 enable_testing()
@@ -41,4 +52,7 @@ if(WAKE_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
   add_subdirectory(validation)
+endif()
+if(WAKE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -11,6 +11,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest
   python3-distributed
   libcgal-demo
+  clang libclang-rt-14-dev libomp-dev
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing (Debian packages), builds, runs every CTest
-# label (unit, physics, validation, cli) and the Python tests. Exit code is non-zero on any failure.
+# label (unit, physics, validation, cli, extremes, scenes), the scene-parser fuzz smoke run
+# (label fuzz, scripts/fuzz_smoke.sh) and the Python tests. Exit code is non-zero on any failure.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WAKE_BUILD_DIR:-$root/build}
@@ -9,6 +10,8 @@ WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 
 status=0
 ctest --test-dir "$build" -j "$(nproc)" --output-on-failure --timeout 900 || status=1
+# The scene-parser fuzzer, 30 s in its own clang build (prints SKIPPED without clang).
+bash "$root/scripts/fuzz_smoke.sh" || status=1
 
 python_tests=("$root/analysis/tests" "$root/paper_figures/tests" "$root/experiments/matrix/tests")
 [[ -d "$root/tests/python" ]] && python_tests+=("$root/tests/python")

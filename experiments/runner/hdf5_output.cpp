@@ -20,6 +20,13 @@ void writeStringAttribute(H5::H5Object& where, const std::string& name, const st
   a.write(type, value);
 }
 
+std::string readStringAttribute(const H5::H5Object& where, const std::string& name) {
+  H5::Attribute a = where.openAttribute(name);
+  std::string v;
+  a.read(a.getStrType(), v);
+  return v;
+}
+
 void writeStringListAttribute(H5::H5Object& where, const std::string& name,
                               const std::vector<std::string>& values) {
   H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
@@ -61,6 +68,13 @@ class AppendableTable {
     props.setChunk(rank(), chunk);
     dataset_ = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE,
                                H5::DataSpace(rank(), dims, maxdims), props);
+  }
+
+  // An existing table, cut back to its first `keep_rows` rows.
+  AppendableTable(H5::DataSet existing, hsize_t cols, hsize_t keep_rows)
+      : cols_(cols), rows_(keep_rows), dataset_(std::move(existing)) {
+    const hsize_t size[2] = {rows_, cols_};
+    dataset_.extend(size);
   }
 
   void append(const std::vector<double>& rows_data) {
@@ -139,15 +153,32 @@ struct Hdf5Output::Impl {
   XdmfWriter xdmf;
   int frame_count = 0;
 
-  Impl(const std::string& p, std::size_t boundary_count, bool moving_boundary)
-      : path(p), file(p, H5F_ACC_TRUNC), xdmf(xdmfPathFor(p), p, boundary_count, moving_boundary) {}
+  Impl(const std::string& p, std::size_t boundary_count, bool moving_boundary, OutputMode mode)
+      : path(p),
+        file(p, mode == OutputMode::kAppend ? H5F_ACC_RDWR : H5F_ACC_TRUNC),
+        xdmf(xdmfPathFor(p), p, boundary_count, moving_boundary) {}
 };
 
 Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
-                       const std::string& command_line) {
+                       const std::string& command_line, OutputMode mode) {
   H5::Exception::dontPrint();
+  try {
+    impl_ =
+        std::make_unique<Impl>(path, sim.state().boundary.size(), sim.hasMovingBoundary(), mode);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(std::string("cannot ") +
+                             (mode == OutputMode::kAppend ? "reopen" : "create") +
+                             " the HDF5 file: " + e.getDetailMsg());
+  }
+  if (mode == OutputMode::kAppend) {
+    reopen(sim, command_line);
+  } else {
+    create(sim, command_line);
+  }
+}
+
+void Hdf5Output::create(const Simulation& sim, const std::string& command_line) {
   const SimulationState& state = sim.state();
-  impl_ = std::make_unique<Impl>(path, state.boundary.size(), sim.hasMovingBoundary());
   H5::H5File& f = impl_->file;
   H5::Group root = f.openGroup("/");
   writeStringAttribute(root, "format", "filament-wake-harness/1");
@@ -194,6 +225,97 @@ Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
   impl_->stage_table = std::make_unique<AppendableTable>(impl_->steps, "stage_ms", names.size());
   writeStringListAttribute(impl_->steps, "stage_names", names);
   f.flush(H5F_SCOPE_GLOBAL);
+}
+
+void Hdf5Output::reopen(const Simulation& sim, const std::string& command_line) {
+  const SimulationState& state = sim.state();
+  H5::H5File& f = impl_->file;
+  try {
+    H5::Group root = f.openGroup("/");
+    const std::string format = readStringAttribute(root, "format");
+    const std::string variant = readStringAttribute(root, "variant");
+    const std::string scene = readStringAttribute(root, "scene_name");
+    std::uint64_t boundary = 0;
+    root.openAttribute("boundary_count").read(H5::PredType::NATIVE_UINT64, &boundary);
+    if (format != "filament-wake-harness/1" || variant != sim.variant() ||
+        scene != sim.scene().name || boundary != state.boundary.size())
+      throw std::runtime_error("holds another run (format " + format + ", scene " + scene +
+                               ", variant " + variant + ", " + std::to_string(boundary) +
+                               " boundary particles): give --out a new file");
+
+    // Everything is checked before anything is changed: a refused file stays as it was.
+    impl_->steps = f.openGroup("/steps");
+    H5::DataSet step_column = impl_->steps.openDataSet("step");
+    hsize_t rows = 0;
+    step_column.getSpace().getSimpleExtentDims(&rows);
+    std::vector<double> steps(rows);
+    if (rows > 0) step_column.read(steps.data(), H5::PredType::NATIVE_DOUBLE);
+    const auto keep = static_cast<hsize_t>(
+        std::find_if(steps.begin(), steps.end(),
+                     [&](double s) { return s > static_cast<double>(state.step); }) -
+        steps.begin());
+    // The rows must reach the checkpoint's step: a gap would be a file of another run.
+    const double last = keep > 0 ? steps[keep - 1] : 0.0;
+    if (last != static_cast<double>(state.step))
+      throw std::runtime_error(
+          "its step table ends at step " + std::to_string(static_cast<long long>(last)) +
+          ", the checkpoint is of step " + std::to_string(state.step) + ": give --out a new file");
+    const std::size_t stage_count = sim.pipeline().stages().size();
+    H5::DataSet stage_ms = impl_->steps.openDataSet("stage_ms");
+    H5::DataSpace stage_space = stage_ms.getSpace();
+    hsize_t stage_dims[2] = {0, 1};  // a 1-stage table is stored as 1-D
+    stage_space.getSimpleExtentDims(stage_dims);
+    if (stage_dims[1] != stage_count)
+      throw std::runtime_error("has " + std::to_string(stage_dims[1]) + " pipeline stages, " +
+                               sim.variant() + " has " + std::to_string(stage_count));
+
+    // Frames are numbered in step order: keep the prefix up to the current step.
+    impl_->frames = f.openGroup("/frames");
+    const hsize_t stored = impl_->frames.getNumObjs();
+    std::vector<std::string> drop;
+    for (hsize_t k = 0; k < stored; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06llu", static_cast<unsigned long long>(k));
+      H5::Group g = impl_->frames.openGroup(name);
+      std::int64_t step = 0;
+      double time = 0;
+      g.openAttribute("step").read(H5::PredType::NATIVE_INT64, &step);
+      g.openAttribute("time").read(H5::PredType::NATIVE_DOUBLE, &time);
+      if (step > state.step || !drop.empty()) {
+        drop.emplace_back(name);
+        continue;
+      }
+      hsize_t dims[2] = {0, 0};
+      g.openDataSet("positions").getSpace().getSimpleExtentDims(dims);
+      impl_->xdmf.addFrame(name, time, dims[0], /*rewrite=*/false);
+      ++impl_->frame_count;
+    }
+
+    for (const std::string& name : drop) impl_->frames.unlink(name);
+    impl_->xdmf.write();
+    for (const std::string& c : stepColumns())
+      impl_->columns.emplace_back(impl_->steps.openDataSet(c), 1, keep);
+    impl_->pending_columns.resize(stepColumns().size());
+    impl_->stage_count = stage_count;
+    impl_->stage_table = std::make_unique<AppendableTable>(stage_ms, stage_count, keep);
+
+    std::string resumes;
+    if (root.attrExists("resumes")) {
+      resumes = readStringAttribute(root, "resumes");
+      root.removeAttr("resumes");
+    }
+    resumes.append("step ").append(std::to_string(state.step)).append(": ").append(command_line);
+    resumes.append("\n");
+    writeStringAttribute(root, "resumes", resumes);
+    root.removeAttr("status");
+    root.removeAttr("message");
+    writeStringAttribute(root, "status", "running");
+    writeStringAttribute(root, "message", "");
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot append to it (" + e.getDetailMsg() +
+                             "): give --out a new file");
+  }
+  flush();
 }
 
 Hdf5Output::~Hdf5Output() {

@@ -18,6 +18,11 @@
 //                          max_density_ratio, dt_cfl, dt_force; /steps/stage_ms (S, K)
 // Every frame is followed by a flush of the file, so a run that dies keeps the frames and step
 // rows written before it.
+//
+// A run resumed from a checkpoint appends to the file of the interrupted run (kAppend): frames
+// and step rows after the checkpoint's step (written before the kill) are removed, numbering
+// continues, status goes back to "running" and the attribute `resumes` gains one line per
+// resume ("step S: command line").
 #pragma once
 
 #include <memory>
@@ -31,10 +36,15 @@ namespace wake {
 class Simulation;
 struct SimulationState;
 
+enum class OutputMode { kCreate, kAppend };
+
 class Hdf5Output {
  public:
-  // Creates (truncates) `path` and writes metadata, parameters and the static boundary.
-  Hdf5Output(const std::string& path, const Simulation& sim, const std::string& command_line);
+  // kCreate: creates (truncates) `path` and writes metadata, parameters and the static boundary.
+  // kAppend: reopens an existing output of the same scene and variant and cuts it back to the
+  // simulation's current step; throws std::runtime_error if it cannot be read or does not fit.
+  Hdf5Output(const std::string& path, const Simulation& sim, const std::string& command_line,
+             OutputMode mode = OutputMode::kCreate);
   ~Hdf5Output();
   Hdf5Output(const Hdf5Output&) = delete;
   Hdf5Output& operator=(const Hdf5Output&) = delete;
@@ -50,6 +60,8 @@ class Hdf5Output {
 
  private:
   struct Impl;
+  void create(const Simulation& sim, const std::string& command_line);
+  void reopen(const Simulation& sim, const std::string& command_line);
   std::unique_ptr<Impl> impl_;
 };
 

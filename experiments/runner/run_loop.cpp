@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/fault_check.h"
+#include "runner/checkpoint.h"
 #include "runner/progress_line.h"
 #include "sph/time_step_control.h"
 
@@ -56,12 +57,20 @@ RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limit
   RunResult result;
   const std::int64_t first_step = state.step;
   if (out.frameCount() == 0) out.writeFrame(sim);
-  double next_output = state.time + limits.output_interval;
+  double next_output =
+      limits.next_output > 0.0 ? limits.next_output : state.time + limits.output_interval;
+  // The step rows go to the file first, so the output holds every row up to the checkpoint.
+  auto checkpoint = [&] {
+    out.flush();
+    writeCheckpoint(limits.checkpoint_path,
+                    makeCheckpoint(sim, limits.output_interval, next_output));
+  };
   while (!finished(state, limits)) {
     if (stop_requested && stop_requested->load()) {
       result.status = RunStatus::kInterrupted;
       result.message = "stopped by a signal at step " + std::to_string(state.step);
       out.writeFrame(sim);  // the current state is good: keep it
+      if (limits.checkpoint_every > 0) checkpoint();
       break;
     }
     try {
@@ -82,6 +91,7 @@ RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limit
       while (next_output <= state.time + 1e-12) next_output += limits.output_interval;
     }
     out.appendStep(record);
+    if (limits.checkpoint_every > 0 && state.step % limits.checkpoint_every == 0) checkpoint();
     progress.update(state.step, state.time, record.total_ms);
   }
   progress.finish();

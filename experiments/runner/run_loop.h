@@ -17,6 +17,13 @@ struct RunLimits {
   double end_time = 0.0;       // > 0: stop once simulated time reaches this, s
   double output_interval = 0;  // s of simulated time between frames
   bool progress = false;       // a progress line on stderr if it is a terminal
+  // > 0: the simulated time of the first frame after the start, instead of now + interval (a
+  // resumed run keeps the interrupted run's frame times).
+  double next_output = 0.0;
+  // > 0: write a checkpoint to checkpoint_path after every this many steps (step % N == 0) and
+  // when a stop is requested.
+  std::int64_t checkpoint_every = 0;
+  std::string checkpoint_path;
 };
 
 enum class RunStatus { kCompleted, kFault, kInterrupted };

@@ -200,6 +200,7 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   auto state =
       std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
   state->fault_limits = scene.fault_limits;
+  state->surface_tension = scene.surface_tension;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);

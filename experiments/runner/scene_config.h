@@ -71,6 +71,7 @@ struct SceneConfig {
   SphParameters sph;
   TimeStepParameters time_step;
   FaultLimits fault_limits;
+  SurfaceTensionParameters surface_tension;
   int resort_interval = 20;
 
   Tank tank;
@@ -84,6 +85,9 @@ struct SceneConfig {
   double output_interval = 0.02;  // s of simulated time between frames
 
   nlohmann::json resolved;
+  // The document as given, unresolved: a checkpoint stores it, so a resumed run re-reads exactly
+  // what the interrupted run read.
+  nlohmann::json document;
 };
 
 // Reads and validates a scene file; throws SceneError naming the file, the key and the allowed

@@ -51,11 +51,30 @@ void readFaults(JsonReader r, FaultLimits& f) {
   r.rejectUnknownKeys();
 }
 
+// Optional; used by the variants with surface tension. sigma = 0 leaves their stage out.
+void readSurfaceTension(JsonReader r, SurfaceTensionParameters& p) {
+  p.sigma = r.number("sigma", p.sigma, Range::closed(0.0, 1.0e4));
+  p.threshold = r.number("threshold", p.threshold, Range::nonNegative());
+  p.curvature = r.choice("curvature", "tangential", {"tangential", "normalised"}) == "tangential"
+                    ? SurfaceTensionParameters::Curvature::kTangential
+                    : SurfaceTensionParameters::Curvature::kNormalised;
+  p.delta_scale = r.number("delta_scale", p.delta_scale, {0.0, 10.0, true, false});
+  p.max_curvature = r.number("max_curvature", p.max_curvature, Range::nonNegative());
+  r.rejectUnknownKeys();
+}
+
 void requireOrdered(const JsonReader& r, const std::string& key, const Vec3& lo, const Vec3& hi) {
   for (int a = 0; a < 3; ++a)
     if (!(hi[a] > lo[a]))
       r.fail(key, "max must exceed min on every axis (axis " + std::to_string(a) + ": " +
                       std::to_string(lo[a]) + " >= " + std::to_string(hi[a]) + ")");
+}
+
+// "[x0, x1] x [y0, y1] x [z0, z1]" for messages.
+std::string boxText(const Vec3& lo, const Vec3& hi) {
+  std::ostringstream out;
+  for (int a = 0; a < 3; ++a) out << (a ? " x [" : "[") << lo[a] << ", " << hi[a] << "]";
+  return out.str();
 }
 
 void readTank(JsonReader r, SceneConfig& s) {
@@ -86,13 +105,17 @@ void readLiquidBlocks(JsonReader& top, SceneConfig& s) {
     requireOrdered(r, "max", b.min, b.max);
     for (int a = 0; a < 3; ++a)
       if (b.min[a] < s.tank.min[a] || b.max[a] > s.tank.max[a])
-        r.fail("min", "the block must lie inside the tank's inner box");
+        r.fail("min", "the block " + boxText(b.min, b.max) +
+                          " must lie inside the tank's inner box " +
+                          boxText(s.tank.min, s.tank.max));
     r.rejectUnknownKeys();
     s.liquid_blocks.push_back(b);
   }
 }
 
-PrescribedPath readMotion(JsonReader r) {
+// `times` gets the times at which the path turns (its waypoints), where a piecewise-linear path
+// reaches its extremes.
+PrescribedPath readMotion(JsonReader r, std::vector<double>& times) {
   const std::string type = r.choice("type", "static", {"static", "constant_velocity", "path"});
   PrescribedPath path = PrescribedPath::rest();
   if (type == "constant_velocity")
@@ -101,6 +124,7 @@ PrescribedPath readMotion(JsonReader r) {
     std::vector<PrescribedPath::Waypoint> points;
     for (JsonReader& w : r.childArray("waypoints")) {
       points.push_back({w.requiredNumber("time", Range::nonNegative()), w.requiredVec3("offset")});
+      times.push_back(points.back().time);
       w.rejectUnknownKeys();
     }
     try {
@@ -122,6 +146,24 @@ std::string resolveMesh(const JsonReader& r, const std::string& file) {
   return (std::filesystem::path(r.file()).parent_path() / p).string();
 }
 
+// A cylinder's footprint must stay inside the tank's walls (in x and y; it may stand out of the
+// top) wherever its path takes it up to time.end_time: a body through a wall is no scene.
+void requireCylinderInside(const JsonReader& r, const ObstacleConfig& o,
+                           const std::vector<double>& times, const SceneConfig& s) {
+  for (const double t : times) {
+    if (t > s.end_time) continue;
+    const Vec3 c = o.placement.translation + o.path.offset(t);
+    for (int a = 0; a < 2; ++a) {
+      if (c[a] - o.radius >= s.tank.min[a] && c[a] + o.radius <= s.tank.max[a]) continue;
+      std::ostringstream msg;
+      msg << "the cylinder (axis at " << (a ? "y" : "x") << " = " << c[a] << " m at t = " << t
+          << " s, radius " << o.radius << " m) must stay inside the tank's inner box "
+          << boxText(s.tank.min, s.tank.max) << " until time.end_time = " << s.end_time << " s";
+      r.fail(squaredNorm(o.path.offset(t)) > 0.0 ? "motion" : "radius", msg.str());
+    }
+  }
+}
+
 void readObstacles(JsonReader& top, SceneConfig& s) {
   for (JsonReader& r : top.childArray("obstacles")) {
     ObstacleConfig o;
@@ -133,8 +175,12 @@ void readObstacles(JsonReader& top, SceneConfig& s) {
       o.segments = static_cast<int>(r.integer("segments", 128, Range::closed(8, 100000)));
     } else {
       o.mesh_file = resolveMesh(r, r.string("file", ""));
-      if (o.mesh_file.empty() || !std::filesystem::exists(o.mesh_file))
-        r.fail("file", "mesh file '" + o.mesh_file + "' does not exist");
+      // The error_code overload: the throwing one ends the program on a name too long for the
+      // file system (found by the scene-parser fuzzer).
+      std::error_code ec;
+      if (o.mesh_file.empty() || !std::filesystem::is_regular_file(o.mesh_file, ec))
+        r.fail("file", "mesh file '" + o.mesh_file + "' does not exist or is not a file" +
+                           (ec ? " (" + ec.message() + ")" : ""));
       o.placement.y_up = r.boolean("y_up", false);
       o.placement.centre_base = r.boolean("centre_base", true);
       o.placement.scale = r.number("scale", 1.0, Range::positive());
@@ -143,11 +189,14 @@ void readObstacles(JsonReader& top, SceneConfig& s) {
     }
     o.placement.translation = r.requiredVec3("position");
     o.spacing = r.number("spacing", s.sph.spacing, {0.0, s.sph.support_radius, true, true});
-    o.path = readMotion(r.child("motion"));
+    std::vector<double> turns = {0.0, s.end_time};
+    o.path = readMotion(r.child("motion"), turns);
     r.rejectUnknownKeys();
     for (int a = 0; a < 3; ++a)
       if (o.placement.translation[a] < s.tank.min[a] || o.placement.translation[a] > s.tank.max[a])
-        r.fail("position", "the obstacle must be placed inside the tank's inner box");
+        r.fail("position", "the obstacle must be placed inside the tank's inner box " +
+                               boxText(s.tank.min, s.tank.max));
+    if (o.shape == "cylinder") requireCylinderInside(r, o, turns, s);
     s.obstacles.push_back(std::move(o));
   }
 }
@@ -171,6 +220,7 @@ void readChannel(JsonReader r, SceneConfig& s) {
 SceneConfig parseScene(const nlohmann::json& document, const std::string& origin) {
   SceneConfig s;
   s.file = origin;
+  s.document = document;
   JsonReader top(document, "", origin, s.resolved);
   s.name = top.string("name", "unnamed");
   s.description = top.string("description", "");
@@ -180,6 +230,7 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   readDiscretisation(top.child("discretisation"), s);
   readTime(top.child("time"), s);
   readFaults(top.child("faults"), s.fault_limits);
+  readSurfaceTension(top.child("surface_tension"), s.surface_tension);
   readTank(top.child("tank"), s);
   readLiquidBlocks(top, s);
   if (top.has("channel")) readChannel(top.child("channel"), s);

@@ -4,11 +4,13 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "runner/checkpoint.h"
 #include "runner/hdf5_output.h"
 #include "runner/run_loop.h"
 #include "runner/scene_config.h"
@@ -26,6 +28,7 @@ void onStopSignal(int) {
 }
 
 constexpr const char* kUsage = R"(usage: wake-run SCENE.json [options]
+       wake-run --resume CHECKPOINT [options]
        wake-run --list-variants
 
 Runs one scene with one solver variant and writes the results to HDF5 (+ an XDMF sidecar
@@ -39,6 +42,14 @@ options:
   --out PATH             output file (default: SCENE-NAME_VARIANT.h5 in the current folder)
   --threads N            OpenMP threads (default: OpenMP's default, usually all cores)
   --output-interval T    simulated seconds between frames (default: time.output_interval)
+  --checkpoint-every N   write a checkpoint every N steps (and when stopped by a signal)
+  --checkpoint PATH      the checkpoint file (default: the output path + ".ckpt"), replaced
+                         atomically each time
+  --resume CHECKPOINT    continue a checkpointed run bit-identically: the scene, variant and
+                         frame interval come from the checkpoint; --steps and --time are totals
+                         since the run's start; an existing --out file of that run is appended
+                         to (frames and step rows after the checkpoint are removed), a new one
+                         starts with the checkpoint's state as its first frame
   --quiet                no progress line and no summary
   --list-variants        print the registered variant names, one per line, and exit
   --help                 this text
@@ -55,6 +66,9 @@ struct Options {
   std::optional<double> time;
   std::optional<double> output_interval;
   std::string out;
+  std::string resume;
+  std::string checkpoint;
+  long long checkpoint_every = 0;
   int threads = 0;
   bool quiet = false;
   bool list_variants = false;
@@ -104,6 +118,12 @@ Options parseOptions(int argc, char** argv) {
       o.threads = static_cast<int>(parseNumber(a, value(), true));
     } else if (a == "--output-interval") {
       o.output_interval = parseNumber(a, value(), false);
+    } else if (a == "--checkpoint-every") {
+      o.checkpoint_every = static_cast<long long>(parseNumber(a, value(), true));
+    } else if (a == "--checkpoint") {
+      o.checkpoint = value();
+    } else if (a == "--resume") {
+      o.resume = value();
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -114,19 +134,26 @@ Options parseOptions(int argc, char** argv) {
       usageError("only one scene file is allowed (got '" + o.scene + "' and '" + a + "')");
     }
   }
-  if (!o.list_variants && o.scene.empty()) usageError("no scene file given");
+  if (!o.resume.empty() && !o.scene.empty())
+    usageError("--resume takes the scene from the checkpoint: drop '" + o.scene + "'");
+  if (!o.list_variants && o.scene.empty() && o.resume.empty()) usageError("no scene file given");
   return o;
 }
 
 std::string commandLine(int argc, char** argv) {
   std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  // Appends, not operator+ chains: g++ 12 warns falsely (-Wrestrict) on those once inlined.
+  for (int i = 0; i < argc; ++i) s.append(i ? " " : "").append(argv[i]);
   return s;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Installed first: a signal while the scene is being built then stops the run at its first
+  // step with the usual clean ending, instead of killing the process.
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
   const Options opt = parseOptions(argc, argv);
   const wake::VariantRegistry registry = wake::makeDefaultRegistry();
   if (opt.list_variants) {
@@ -134,15 +161,39 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::optional<wake::Simulation> sim;
+  std::optional<wake::Checkpoint> resumed;
   try {
-    wake::SceneConfig scene = wake::loadSceneFile(opt.scene);
-    const std::string variant = opt.variant.value_or(scene.default_variant);
-    sim.emplace(std::move(scene), variant, registry, opt.threads);
+    if (!opt.resume.empty()) {
+      resumed = wake::readCheckpoint(opt.resume);
+      if (opt.variant && *opt.variant != resumed->variant)
+        usageError("the checkpoint is of variant '" + resumed->variant + "', not '" + *opt.variant +
+                   "'");
+      nlohmann::json doc;
+      try {
+        doc = nlohmann::json::parse(resumed->scene_document);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw wake::CheckpointError(opt.resume + ": damaged scene document: " + e.what());
+      }
+      sim.emplace(wake::parseScene(doc, resumed->scene_origin), resumed->variant, registry,
+                  opt.threads > 0 ? opt.threads : resumed->threads);
+      try {
+        wake::restoreCheckpoint(*resumed, sim->state());
+      } catch (const wake::CheckpointError& e) {
+        throw wake::CheckpointError(opt.resume + ": " + e.what());
+      }
+    } else {
+      wake::SceneConfig scene = wake::loadSceneFile(opt.scene);
+      const std::string variant = opt.variant.value_or(scene.default_variant);
+      sim.emplace(std::move(scene), variant, registry, opt.threads);
+    }
   } catch (const wake::SceneError& e) {
     std::cerr << "wake-run: " << e.what() << "\n";
     return 2;
+  } catch (const wake::CheckpointError& e) {
+    std::cerr << "wake-run: " << e.what() << "\n";  // names the checkpoint file
+    return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "wake-run: " << opt.scene << ": " << e.what() << "\n";
+    std::cerr << "wake-run: " << (resumed ? opt.resume : opt.scene) << ": " << e.what() << "\n";
     return 2;
   }
   const wake::SceneConfig& scene = sim->scene();
@@ -153,11 +204,29 @@ int main(int argc, char** argv) {
   limits.end_time = opt.time.value_or(scene.end_time);
   limits.output_interval = opt.output_interval.value_or(scene.output_interval);
   limits.progress = !opt.quiet;
+  limits.checkpoint_every = opt.checkpoint_every;
+  limits.checkpoint_path = opt.checkpoint.empty() ? out_path + ".ckpt" : opt.checkpoint;
+  if (resumed) {
+    // The interrupted run's frame times continue unless the interval is changed.
+    limits.output_interval = opt.output_interval.value_or(resumed->output_interval);
+    limits.next_output = opt.output_interval ? 0.0 : resumed->next_output;
+    if (limits.steps > 0 && limits.steps <= sim->state().step)
+      usageError("--steps " + std::to_string(limits.steps) +
+                 " is not beyond the checkpoint's step " + std::to_string(sim->state().step) +
+                 " (--steps counts from the run's start)");
+  }
 
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
+  std::optional<wake::Hdf5Output> output;
+  const bool append = resumed && std::filesystem::exists(out_path);
   try {
-    wake::Hdf5Output out(out_path, *sim, commandLine(argc, argv));
+    output.emplace(out_path, *sim, commandLine(argc, argv),
+                   append ? wake::OutputMode::kAppend : wake::OutputMode::kCreate);
+  } catch (const std::exception& e) {
+    std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";
+    return append ? 2 : 1;  // an existing file that does not fit the checkpoint is bad input
+  }
+  try {
+    wake::Hdf5Output& out = *output;
     if (!opt.quiet)
       std::fprintf(
           stderr,

@@ -41,9 +41,10 @@ XdmfWriter::XdmfWriter(std::string xmf_path, const std::string& h5_path, std::si
   h5_name_ = slash == std::string::npos ? h5_path : h5_path.substr(slash + 1);
 }
 
-void XdmfWriter::addFrame(const std::string& group_name, double time, std::size_t liquid_count) {
+void XdmfWriter::addFrame(const std::string& group_name, double time, std::size_t liquid_count,
+                          bool rewrite) {
   frames_.push_back({group_name, time, liquid_count});
-  write();
+  if (rewrite) write();
 }
 
 void XdmfWriter::write() const {

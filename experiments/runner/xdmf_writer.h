@@ -17,7 +17,12 @@ class XdmfWriter {
   XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count,
              bool moving_boundary);
 
-  void addFrame(const std::string& group_name, double time, std::size_t liquid_count);
+  // rewrite = false defers writing the sidecar to the next addFrame (used when a resumed run
+  // re-lists the frames already in its file).
+  void addFrame(const std::string& group_name, double time, std::size_t liquid_count,
+                bool rewrite = true);
+  // Rewrites the sidecar from the frames listed so far.
+  void write() const;
 
  private:
   struct Frame {
@@ -25,7 +30,6 @@ class XdmfWriter {
     double time;
     std::size_t count;
   };
-  void write() const;
 
   std::string xmf_path_;
   std::string h5_name_;

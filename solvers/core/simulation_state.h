@@ -17,6 +17,7 @@
 #include "core/neighbour_search.h"
 #include "core/prescribed_path.h"
 #include "core/sph_parameters.h"
+#include "core/surface_tension_parameters.h"
 #include "core/vec3.h"
 
 namespace wake {
@@ -62,6 +63,7 @@ struct SimulationState {
   SphParameters sph;
   TimeStepParameters time_step;
   FaultLimits fault_limits;
+  SurfaceTensionParameters surface_tension;  // read by variants with surface tension
   CubicSplineKernel kernel;
   Domain domain;
 

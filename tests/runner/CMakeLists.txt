@@ -1,6 +1,6 @@
 set(_scene_dir ${CMAKE_SOURCE_DIR}/experiments/scenes)
 wake_add_gtest(runner_tests
-  SOURCES scene_loader_test.cpp pipeline_test.cpp hdf5_output_test.cpp
+  SOURCES scene_loader_test.cpp pipeline_test.cpp hdf5_output_test.cpp checkpoint_test.cpp
   LIBS wake_runner)
 target_compile_definitions(runner_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
@@ -9,6 +9,10 @@ wake_add_gtest(scene_physics_tests
   SOURCES hydrostatic_tank_test.cpp dam_break_test.cpp obstacle_scenes_test.cpp
   LIBS wake_runner LABELS physics)
 target_compile_definitions(scene_physics_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
+
+# WCSPH at its extremes: each case runs stably or stops with a named fault (README, Robustness).
+wake_add_gtest(extremes_tests SOURCES extremes_test.cpp LIBS wake_runner LABELS extremes)
+target_compile_definitions(extremes_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
 # Every scene file x every variant, a few steps each.
 wake_add_gtest(all_scenes_tests SOURCES all_scenes_test.cpp LIBS wake_runner LABELS scenes)
@@ -29,3 +33,17 @@ add_test(NAME wake_run_bad_scene_exits_2
           -DEXPECT_CODE=2 "-DEXPECT_TEXT=discretisation.spacng.*did you mean 'spacing'"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 set_tests_properties(wake_run_bad_scene_exits_2 PROPERTIES LABELS cli)
+
+# wake-run under signals: SIGKILL after a checkpoint then --resume is bit-identical to an
+# uninterrupted run; SIGTERM exits 130 with every frame readable; bad resumes exit 2 (python3
+# with h5py, numpy).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(_case resume-after-kill sigterm bad-resume)
+    add_test(NAME wake_run_${_case}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wake_run_signals_test.py ${_case}
+              $<TARGET_FILE:wake-run> ${_scene_dir}/dam_break_quick.json
+              ${CMAKE_CURRENT_BINARY_DIR}/signals_${_case})
+    set_tests_properties(wake_run_${_case} PROPERTIES LABELS cli TIMEOUT 120)
+  endforeach()
+endif()

@@ -34,8 +34,8 @@ TEST_P(EveryScene, RunsThreeStepsWithEveryVariant) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(sceneFiles()),
-                         [](const auto& info) {
-                           return std::filesystem::path(info.param).stem().string();
+                         [](const auto& param_info) {
+                           return std::filesystem::path(param_info.param).stem().string();
                          });
 
 }  // namespace

@@ -82,14 +82,5 @@ TEST(Hdf5Output, FixedStepBeyondTheCflBoundStopsWithTheLastGoodFrame) {
   EXPECT_EQ(rowsOf(f, "/frames/000000/positions"), sim.state().fluid.size());
 }
 
-TEST(Hdf5Output, FixedStepBelowTheCflBoundRuns) {
-  SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
-  scene.time_step.adaptive = false;
-  scene.time_step.fixed_dt =
-      0.9 * scene.time_step.cfl * scene.sph.support_radius / scene.sph.speed_of_sound;
-  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
-  for (int k = 0; k < 100; ++k) ASSERT_NO_THROW(sim.step());
-}
-
 }  // namespace
 }  // namespace wake

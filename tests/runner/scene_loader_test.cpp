@@ -85,8 +85,7 @@ TEST(SceneLoader, WrongTypesAreRejected) {
 TEST(SceneLoader, GeometryMustBeConsistent) {
   nlohmann::json doc = minimalScene();
   doc["liquid_blocks"][0]["max"] = {2.0, 0.5, 0.5};
-  EXPECT_NE(errorOf(doc).find("'liquid_blocks[0].min': the block must lie inside"),
-            std::string::npos)
+  EXPECT_NE(errorOf(doc).find("'liquid_blocks[0].min': the block [0, 2] x"), std::string::npos)
       << errorOf(doc);
   doc = minimalScene();
   doc["tank"]["max"] = {1, 0, 1};
@@ -122,6 +121,44 @@ TEST(SceneLoader, ObstacleAndChannelErrorsNameTheKey) {
   doc = minimalScene();
   doc["tank"]["open_faces"] = {"top"};
   EXPECT_NE(errorOf(doc).find("'tank.open_faces': entries must be one of"), std::string::npos);
+}
+
+TEST(SceneLoader, ObstaclesMustStayInsideTheTankWithTheRangeNamed) {
+  nlohmann::json doc = minimalScene();
+  doc["obstacles"] = {{{"radius", 0.1}, {"height", 0.5}, {"position", {0.95, 0.5, 0}}}};
+  std::string e = errorOf(doc);
+  EXPECT_NE(e.find("scene.json: key 'obstacles[0].radius': the cylinder (axis at x = 0.95 m at "
+                   "t = 0 s, radius 0.1 m) must stay inside the tank's inner box [0, 1] x [0, 1] "
+                   "x [0, 1]"),
+            std::string::npos)
+      << e;
+  // Towed at 1 m/s from x = 0.5, it would be in the wall before time.end_time = 1 s.
+  doc["obstacles"][0]["position"] = {0.5, 0.5, 0};
+  doc["obstacles"][0]["motion"] = {{"type", "constant_velocity"}, {"velocity", {1, 0, 0}}};
+  e = errorOf(doc);
+  EXPECT_NE(e.find("'obstacles[0].motion': the cylinder (axis at x = 1.5 m at t = 1 s"),
+            std::string::npos)
+      << e;
+  doc["time"] = {{"end_time", 0.3}};  // a shorter run keeps it inside
+  EXPECT_EQ(errorOf(doc), "");
+  doc = minimalScene();
+  doc["liquid_blocks"][0]["max"] = {0.5, 0.5, 1.5};
+  e = errorOf(doc);
+  EXPECT_NE(e.find("'liquid_blocks[0].min': the block [0, 0.5] x [0, 0.5] x [0, 1.5] must lie "
+                   "inside the tank's inner box [0, 1] x [0, 1] x [0, 1]"),
+            std::string::npos)
+      << e;
+}
+
+TEST(SceneLoader, MeshPathsTheFileSystemRefusesAreSceneErrors) {
+  // Found by the scene-parser fuzzer: a name longer than the file system allows (ENAMETOOLONG)
+  // made std::filesystem throw past the loader and end the program.
+  nlohmann::json doc = minimalScene();
+  doc["obstacles"] = {
+      {{"shape", "mesh"}, {"file", std::string(300, 'x')}, {"position", {0.5, 0.5, 0}}}};
+  EXPECT_NE(errorOf(doc).find("'obstacles[0].file': mesh file"), std::string::npos) << errorOf(doc);
+  doc["obstacles"][0]["file"] = "/";  // a folder, not a mesh file
+  EXPECT_NE(errorOf(doc).find("is not a file"), std::string::npos) << errorOf(doc);
 }
 
 TEST(SceneLoader, MissingOrBrokenFileIsNamed) {

@@ -1,3 +1,10 @@
 wake_add_gtest(vortex_tests
   SOURCES filament_set_test.cpp biot_savart_test.cpp self_induction_test.cpp
+          separation_detection_test.cpp
   LIBS wake_vortex)
+
+# Separation detection on a real channel flow past a cylinder (needs the runner for the scene).
+wake_add_gtest(separation_scene_tests SOURCES separation_scene_test.cpp
+  LIBS wake_runner wake_vortex LABELS physics)
+target_compile_definitions(separation_scene_tests
+  PRIVATE WAKE_SCENE_DIR="${CMAKE_SOURCE_DIR}/experiments/scenes")

@@ -1,0 +1,35 @@
+// Per-particle results of the CSF surface tension stage for the step it last ran, in the fluid
+// slot order of that step (slots are re-ordered by the periodic Z-order re-sort). Owned by the
+// stage and exposed for diagnostics and tests. Every array has one entry per liquid particle.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace wake {
+
+struct SurfaceTensionField {
+  std::vector<double> colour;            // c_i = sum_j m_j / rho_j W_ij (Eq. 11), dimensionless
+  std::vector<Vec3> colour_gradient;     // grad c_i (Eq. 12), 1/m; points into the liquid
+  std::vector<Vec3> normal;              // grad c / |grad c| on the surface, else 0
+  std::vector<std::uint8_t> on_surface;  // 1: i in B = {i : |grad c_i| > l0}
+  std::vector<double> curvature;  // kappa_i = -div n_i (Eq. 13), 1/m, clamped; 0 off the surface
+
+  void resize(std::size_t n) {
+    colour.assign(n, 0.0);
+    colour_gradient.assign(n, {});
+    normal.assign(n, {});
+    on_surface.assign(n, 0);
+    curvature.assign(n, 0.0);
+  }
+  std::size_t surfaceCount() const {
+    std::size_t k = 0;
+    for (std::uint8_t s : on_surface) k += s;
+    return k;
+  }
+};
+
+}  // namespace wake

@@ -1,0 +1,17 @@
+// WCSPH with CSF surface tension (paper Eqs. 11-14): the SPH force stages, the surface tension
+// stage (Table 1's surface tension column), then integration. The stage is left out when the
+// scene's surface_tension.sigma is 0. This is the surface tension stage of the filament_st
+// variant on its own.
+#pragma once
+
+#include "core/pipeline.h"
+
+namespace wake {
+struct SimulationState;
+
+// Appends the surface tension stage with state.surface_tension when sigma > 0.
+void appendSurfaceTensionStage(Pipeline& pipeline, const SimulationState& state);
+
+Pipeline makeWcsphSurfaceTensionPipeline(SimulationState& state);
+
+}  // namespace wake
