@@ -8,12 +8,12 @@ total of the same scene (when a wcsph run is among the inputs), so machines can 
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import table_writer  # noqa: E402
 from wake_results import TABLE1_COLUMNS, median_stage_ms, read_run  # noqa: E402
 
 HEADERS = ["scene", "variant", "SPH solver", "collision detection", "turbulent wake synthesis",
@@ -32,27 +32,8 @@ def build_rows(paths, warmup):
     return rows
 
 
-def _fmt(v, digits=2):
-    if isinstance(v, float):
-        return "-" if math.isnan(v) else f"{v:.{digits}f}"
-    return str(v)
-
-
 def write_tables(rows, out_prefix: Path):
-    out_prefix.parent.mkdir(parents=True, exist_ok=True)
-    md = ["| " + " | ".join(HEADERS) + " |", "|" + "---|" * len(HEADERS)]
-    md += ["| " + " | ".join(_fmt(v) for v in row) + " |" for row in rows]
-    out_prefix.with_suffix(".md").write_text("\n".join(md) + "\n")
-    with open(out_prefix.with_suffix(".csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(HEADERS)
-        w.writerows(rows)
-    tex = ["\\begin{tabular}{ll" + "r" * (len(HEADERS) - 2) + "}", " & ".join(HEADERS) + " \\\\",
-           "\\hline"]
-    tex += [" & ".join(_fmt(v).replace("_", "\\_") for v in row) + " \\\\" for row in rows]
-    tex.append("\\end{tabular}")
-    out_prefix.with_suffix(".tex").write_text("\n".join(tex) + "\n")
-    return "\n".join(md)
+    return table_writer.write_tables(HEADERS, rows, out_prefix)
 
 
 def main(argv=None):

@@ -9,7 +9,6 @@ WCSPH total, measured here and in the paper, side by side.
 from __future__ import annotations
 
 import argparse
-import csv
 import math
 import sys
 from pathlib import Path
@@ -18,6 +17,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parent / "analysis"))
 from paper_numbers import TABLE1  # noqa: E402
+import table_writer  # noqa: E402
 from wake_results import TABLE1_COLUMNS, median_stage_ms, read_run  # noqa: E402
 
 COLUMNS = list(TABLE1_COLUMNS) + ["total"]
@@ -52,23 +52,8 @@ def build_rows(results: Path, scene: str, warmup: int):
     return rows
 
 
-def fmt(v):
-    if isinstance(v, float):
-        return "-" if math.isnan(v) else f"{v:.2f}"
-    return str(v)
-
-
 def write(rows, prefix: Path):
-    prefix.parent.mkdir(parents=True, exist_ok=True)
-    md = ["| " + " | ".join(HEADERS) + " |", "|" + "---|" * len(HEADERS)]
-    md += ["| " + " | ".join(fmt(v) for v in r) + " |" for r in rows]
-    prefix.with_suffix(".md").write_text("\n".join(md) + "\n")
-    with open(prefix.with_suffix(".csv"), "w", newline="") as f:
-        csv.writer(f).writerows([HEADERS] + rows)
-    tex = ["\\begin{tabular}{ll" + "r" * (len(HEADERS) - 2) + "}", " & ".join(HEADERS) + " \\\\", "\\hline"]
-    tex += [" & ".join(fmt(v).replace("_", "\\_") for v in r) + " \\\\" for r in rows]
-    prefix.with_suffix(".tex").write_text("\n".join(tex + ["\\end{tabular}"]) + "\n")
-    return "\n".join(md)
+    return table_writer.write_tables(HEADERS, rows, prefix)
 
 
 def main(argv=None):
