@@ -1,4 +1,4 @@
-"""Side view of one frame: liquid particles coloured by speed, boundary particles in grey.
+"""Side view of one frame: liquid coloured by speed, tank walls grey, obstacles red.
 
     /usr/bin/python3 analysis/plot_frame.py RUN.h5 --frame -1 --png frame.png
 """
@@ -25,11 +25,18 @@ def plot(path, frame: int, png: Path):
     fr = run.frame(frame)
     with h5py.File(path, "r") as f:
         boundary = f["boundary/positions"][()]
+        body = f["boundary/body"][()]
+        if "boundary_positions" in f["frames"][run.frame_names[frame]]:  # moving obstacles
+            boundary = f["frames"][run.frame_names[frame]]["boundary_positions"][()]
     x, v = fr["positions"], fr["velocities"]
     speed = np.linalg.norm(v, axis=1)
     fig, ax = plt.subplots(figsize=(9, 4.5))
-    ax.scatter(boundary[:, 0], boundary[:, 2], s=1, c="0.75", label="boundary")
+    walls, obstacles = boundary[body == 0], boundary[body != 0]
+    ax.scatter(walls[:, 0], walls[:, 2], s=0.5, c="0.8", label="tank walls")
     sc = ax.scatter(x[:, 0], x[:, 2], s=2, c=speed, cmap="viridis", label="liquid")
+    if len(obstacles):
+        ax.scatter(obstacles[:, 0], obstacles[:, 2], s=1.5, c="crimson", label="obstacle")
+    ax.legend(loc="upper right", fontsize=8, markerscale=4)
     fig.colorbar(sc, ax=ax, label="|v| (m/s)")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")

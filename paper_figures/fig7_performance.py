@@ -3,7 +3,7 @@
     /usr/bin/python3 paper_figures/fig7_performance.py RESULTS_DIR --size quick --png fig7.png
 
 Scenes: cylinder_static_<size>, bunny_<size>, cylinder_moving_<size>; every variant found in
-RESULTS_DIR (files <scene>_<variant>.h5) is drawn, in the paper's order.
+RESULTS_DIR (files <scene>_<variant>.h5) is drawn, the paper's methods first in its order.
 """
 from __future__ import annotations
 
@@ -35,7 +35,9 @@ def collect(results: Path, size: str, warmup: int):
     for s in SCENES:
         runs = runs_for(results, f"{s}_{size}")
         if runs:
-            data[s] = {v: median_stage_ms(runs[v], warmup) for v in TABLE1 if v in runs}
+            # The paper's methods in its order, then any other registered variant (e.g. wcsph_st).
+            order = [v for v in TABLE1 if v in runs] + sorted(v for v in runs if v not in TABLE1)
+            data[s] = {v: median_stage_ms(runs[v], warmup) for v in order}
     if not data:
         raise SystemExit(f"fig7: no runs of the three scenes ({size}) in {results}")
     return data
@@ -43,7 +45,7 @@ def collect(results: Path, size: str, warmup: int):
 
 def plot(data, png: Path):
     fig, ax = plt.subplots(figsize=(8, 4))
-    variants = [v for v in TABLE1 if any(v in d for d in data.values())]
+    variants = list(dict.fromkeys(v for d in data.values() for v in d))
     tallest = 0.0
     width = 0.8 / len(variants)
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -56,7 +58,7 @@ def plot(data, png: Path):
                    label=c.replace("_", " ") if k == 0 else None)
             bottom += h
         for xi, total in zip(x, bottom):
-            ax.text(xi, total * 1.01, SHORT[v], ha="center", va="bottom", fontsize=7, rotation=90)
+            ax.text(xi, total * 1.01, SHORT.get(v, v), ha="center", va="bottom", fontsize=7, rotation=90)
         tallest = max(tallest, float(bottom.max()))
     ax.set_xticks(np.arange(len(data)), [TITLES[s] for s in data])
     ax.set_ylabel("ms per step (median)")
