@@ -94,5 +94,35 @@ TEST(MeshErrors, OtherFormatsRoundTrip) {
   EXPECT_NEAR(signedVolume(mesh), 1.0 / 6, 1e-12);
 }
 
+TEST(MeshErrors, PlyAndStlReadLikeOff) {
+  // ASCII PLY with shared vertices, and ASCII STL (a triangle soup whose repeated corners the
+  // reader merges): both must give the closed, outward tetrahedron of volume 1/6.
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n" +
+      std::string(kTetVertices) + kTetFaces;
+  const Vec3 p[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string stl = "solid tet\n";
+  for (const auto& f : faces) {
+    const Vec3 n = cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]);
+    stl += "facet normal " + std::to_string(n.x) + " " + std::to_string(n.y) + " " +
+           std::to_string(n.z) + "\nouter loop\n";
+    for (int k : f)
+      stl += "vertex " + std::to_string(p[k].x) + " " + std::to_string(p[k].y) + " " +
+             std::to_string(p[k].z) + "\n";
+    stl += "endloop\nendfacet\n";
+  }
+  stl += "endsolid tet\n";
+  const std::filesystem::path dir = test::scratchDir();  // one call: it starts the folder afresh
+  for (const std::string& path :
+       {writeFile(dir / "tet.ply", ply), writeFile(dir / "tet.stl", stl)}) {
+    const TriangleMesh mesh = readTriangleMesh(path);
+    EXPECT_EQ(mesh.vertices.size(), 4u) << path;
+    EXPECT_EQ(mesh.triangles.size(), 4u) << path;
+    EXPECT_NEAR(signedVolume(mesh), 1.0 / 6, 1e-12) << path;
+  }
+}
+
 }  // namespace
 }  // namespace wake
