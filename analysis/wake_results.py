@@ -44,13 +44,21 @@ class Run:
         return self.attrs["scene_name"]
 
     def frame(self, index: int) -> dict:
-        """Fields of frame `index` (negative counts from the end), rows sorted by particle id."""
+        """Fields of frame `index` (negative counts from the end), rows sorted by particle id.
+
+        Datasets and attributes become keys; a subgroup (e.g. `filaments`, `vortex_particles`)
+        becomes a nested dict of the same kind.
+        """
         name = self.frame_names[index]
         with h5py.File(self.path, "r") as f:
-            g = f["frames"][name]
-            out = {k: g[k][()] for k in g.keys()}
-            out.update({k: g.attrs[k] for k in g.attrs.keys()})
-        return out
+            return _read_group(f["frames"][name])
+
+
+def _read_group(g) -> dict:
+    """Datasets and attributes of an HDF5 group as numpy values; subgroups as nested dicts."""
+    out = {k: (_read_group(v) if isinstance(v, h5py.Group) else v[()]) for k, v in g.items()}
+    out.update({k: g.attrs[k] for k in g.attrs.keys()})
+    return out
 
 
 def read_run(path) -> Run:

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libhdf5-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-h5py python3-matplotlib python3-pytest python3-skimage
   python3-distributed
   libcgal-demo
   clang libclang-rt-14-dev libomp-dev

@@ -12,7 +12,7 @@ namespace wake {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'A', 'K', 'E', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: wake synthesis state
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = sizeof kMagic + 2 * sizeof(std::uint32_t) + 2 * 8;
 
@@ -109,6 +109,7 @@ std::string payloadOf(const Checkpoint& c) {
   w.putArray(f.density);
   w.putArray(f.pressure);
   w.putArray(f.id);
+  w.putArray(f.induced_velocity);
   w.putArray(c.boundary_position);
   w.putArray(c.boundary_velocity);
   w.putArray(c.boundary_volume);
@@ -128,6 +129,12 @@ std::string payloadOf(const Checkpoint& c) {
     w.put(ch.injected);
     w.put(ch.removed);
   }
+  w.put(c.next_emission_time);
+  std::vector<Filament> filaments(c.filaments.filaments().begin(), c.filaments.filaments().end());
+  w.putArray(filaments);
+  w.putArray(std::vector<Vec3>(c.filaments.nodes().begin(), c.filaments.nodes().end()));
+  w.putArray(std::vector<std::uint8_t>(c.filaments.segmentEnabled().begin(),
+                                       c.filaments.segmentEnabled().end()));
   return w.bytes();
 }
 
@@ -152,9 +159,11 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
   f.density = r.getArray<double>();
   f.pressure = r.getArray<double>();
   f.id = r.getArray<std::uint32_t>();
+  f.induced_velocity = r.getArray<Vec3>();
   const std::size_t n = f.position.size();
   if (f.velocity.size() != n || f.acceleration.size() != n || f.mass.size() != n ||
-      f.density.size() != n || f.pressure.size() != n || f.id.size() != n)
+      f.density.size() != n || f.pressure.size() != n || f.id.size() != n ||
+      f.induced_velocity.size() != n)
     r.fail("liquid arrays of different lengths");
   c.boundary_position = r.getArray<Vec3>();
   c.boundary_velocity = r.getArray<Vec3>();
@@ -178,6 +187,23 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
     ch.injected = r.get<std::uint64_t>();
     ch.removed = r.get<std::uint64_t>();
     c.channel = std::move(ch);
+  }
+  c.next_emission_time = r.get<double>();
+  const auto filaments = r.getArray<Filament>();
+  const auto nodes = r.getArray<Vec3>();
+  const auto enabled = r.getArray<std::uint8_t>();
+  if (enabled.size() != nodes.size()) r.fail("filament nodes and segment flags differ in length");
+  for (const Filament& fil : filaments) {
+    if (fil.node_count < 2 || fil.first_node + fil.node_count > nodes.size())
+      r.fail("a filament's nodes lie outside the node array");
+    try {
+      c.filaments.add(
+          std::span<const Vec3>(nodes).subspan(fil.first_node, fil.node_count), fil.circulation,
+          fil.core_radius,
+          std::span<const std::uint8_t>(enabled).subspan(fil.first_node, fil.node_count));
+    } catch (const std::invalid_argument& e) {
+      r.fail(std::string("a filament is invalid: ") + e.what());
+    }
   }
   if (!r.atEnd()) r.fail("bytes after the last field");
   return c;
@@ -208,6 +234,8 @@ Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double 
   c.boundary_volume = s.boundary.volume;
   c.boundary_psi = s.boundary.psi;
   c.channel = s.channel;
+  c.next_emission_time = s.next_emission_time;
+  c.filaments = s.filaments;
   return c;
 }
 
@@ -276,6 +304,8 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
   state.boundary.volume = c.boundary_volume;
   state.boundary.psi = c.boundary_psi;
   state.channel = c.channel;
+  state.next_emission_time = c.next_emission_time;
+  state.filaments = c.filaments;
   // The boundary grid was built for the initial positions: rebuild it before the first step.
   state.boundary_moved = true;
 }

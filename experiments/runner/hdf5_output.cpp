@@ -10,6 +10,7 @@
 #include "runner/simulation.h"
 #include "runner/xdmf_writer.h"
 #include "wake/build_info.h"
+#include "wake/wake_region.h"
 
 namespace wake {
 namespace {
@@ -56,6 +57,36 @@ void writeVectorDataset(H5::Group& g, const std::string& name, const std::vector
   const hsize_t dims[1] = {v.size()};
   H5::DataSet d = g.createDataSet(name, type, H5::DataSpace(1, dims));
   if (!v.empty()) d.write(v.data(), type);
+}
+
+void writeArrayAttribute(H5::H5Object& where, const std::string& name,
+                         const std::vector<double>& values) {
+  const hsize_t dims[1] = {values.size()};
+  H5::Attribute a =
+      where.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims));
+  a.write(H5::PredType::NATIVE_DOUBLE, values.data());
+}
+
+// Group "filaments": nodes (M, 3) m, segment_enabled (M,), and per filament first, count,
+// circulation (m^2/s), core_radius (m).
+void writeFilaments(H5::Group& frame, const FilamentSet& set) {
+  H5::Group g = frame.createGroup("filaments");
+  const std::vector<Vec3> nodes(set.nodes().begin(), set.nodes().end());
+  writeVec3Dataset(g, "nodes", nodes);
+  const std::vector<std::uint8_t> enabled(set.segmentEnabled().begin(), set.segmentEnabled().end());
+  writeVectorDataset(g, "segment_enabled", enabled, H5::PredType::NATIVE_UINT8);
+  std::vector<std::uint64_t> first, count;
+  std::vector<double> circulation, core;
+  for (const Filament& f : set.filaments()) {
+    first.push_back(f.first_node);
+    count.push_back(f.node_count);
+    circulation.push_back(f.circulation);
+    core.push_back(f.core_radius);
+  }
+  writeVectorDataset(g, "first", first, H5::PredType::NATIVE_UINT64);
+  writeVectorDataset(g, "count", count, H5::PredType::NATIVE_UINT64);
+  writeVectorDataset(g, "circulation", circulation, H5::PredType::NATIVE_DOUBLE);
+  writeVectorDataset(g, "core_radius", core, H5::PredType::NATIVE_DOUBLE);
 }
 
 // A 1-D (or rows x cols) dataset that grows by rows.
@@ -111,7 +142,16 @@ const std::vector<std::string>& stepColumns() {
                                                    "max_speed",
                                                    "max_density_ratio",
                                                    "dt_cfl",
-                                                   "dt_force"};
+                                                   "dt_force",
+                                                   "separation_points",
+                                                   "filaments_emitted",
+                                                   "filaments_alive",
+                                                   "filament_nodes",
+                                                   "vortex_particles",
+                                                   "liquid_in_region",
+                                                   "surface_particles",
+                                                   "total_circulation",
+                                                   "max_induced_speed"};
   return columns;
 }
 
@@ -129,7 +169,16 @@ std::vector<double> rowValues(const StepRecord& r) {
           r.max_speed,
           r.max_density_ratio,
           r.dt_cfl,
-          r.dt_force};
+          r.dt_force,
+          static_cast<double>(r.wake.separation_points),
+          static_cast<double>(r.wake.filaments_emitted),
+          static_cast<double>(r.wake.filaments_alive),
+          static_cast<double>(r.wake.filament_nodes),
+          static_cast<double>(r.wake.vortex_particles),
+          static_cast<double>(r.wake.liquid_in_region),
+          static_cast<double>(r.wake.surface_particles),
+          r.wake.total_circulation,
+          r.wake.max_induced_speed};
 }
 
 std::string xdmfPathFor(const std::string& h5_path) {
@@ -353,6 +402,13 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
     writeVec3Dataset(g, "boundary_positions", state.boundary.position);
     writeVec3Dataset(g, "boundary_velocities", state.boundary.velocity);
   }
+  const Domain region = wakeRegion(state.boundary, state.wake.flow_velocity,
+                                   state.wake.region_length, state.wake.region_margin);
+  if (!isEmpty(region)) {
+    writeArrayAttribute(g, "wake_region_min", {region.min.x, region.min.y, region.min.z});
+    writeArrayAttribute(g, "wake_region_max", {region.max.x, region.max.y, region.max.z});
+  }
+  if (sim.pipeline().has("filament advection")) writeFilaments(g, state.filaments);
   impl_->xdmf.addFrame(name, state.time, fl.size());
   ++impl_->frame_count;
   flush();

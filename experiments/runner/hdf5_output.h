@@ -11,11 +11,20 @@
 //   /frames/NNNNNN/        attrs time (s), step, liquid_inside_obstacles; datasets id (N,),
 //                          positions (N, 3) m, velocities (N, 3) m/s, density (N,) kg/m^3,
 //                          pressure (N,) Pa, rows sorted by particle id; with moving
-//                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3)
+//                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3);
+//                          with obstacles attrs wake_region_min, wake_region_max (3,) m: Cv, the
+//                          same box for every variant; filament variants: group filaments with
+//                          nodes (M, 3) m, segment_enabled (M,) uint8, first (F,), count (F,),
+//                          circulation (F,) m^2/s, core_radius (F,) m (filament f owns nodes
+//                          [first, first + count), a closed polygon)
 //   /steps/<column>        (S,) one row per step: step, time, dt, sph_solver_ms,
 //                          collision_detection_ms, turbulent_wake_synthesis_ms,
 //                          surface_tension_ms, total_ms, output_ms, liquid_count, max_speed,
-//                          max_density_ratio, dt_cfl, dt_force; /steps/stage_ms (S, K)
+//                          max_density_ratio, dt_cfl, dt_force, and the wake diagnostics
+//                          separation_points, filaments_emitted, filaments_alive,
+//                          filament_nodes, vortex_particles, liquid_in_region (in Cv),
+//                          surface_particles, total_circulation (m^2/s), max_induced_speed
+//                          (m/s), 0 for variants without the stage; /steps/stage_ms (S, K)
 // Every frame is followed by a flush of the file, so a run that dies keeps the frames and step
 // rows written before it.
 //

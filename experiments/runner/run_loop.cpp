@@ -26,6 +26,7 @@ StepRecord recordOf(const Simulation& sim) {
   r.max_density_ratio = s.stats.max_density_ratio;
   r.dt_cfl = s.stats.dt_cfl;
   r.dt_force = s.stats.dt_force;
+  r.wake = s.wake_diagnostics;
   return r;
 }
 

@@ -201,6 +201,8 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
       std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
   state->fault_limits = scene.fault_limits;
   state->surface_tension = scene.surface_tension;
+  state->wake = scene.wake;
+  state->next_emission_time = 1.0 / scene.wake.emission_frequency;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);

@@ -63,6 +63,41 @@ void readSurfaceTension(JsonReader r, SurfaceTensionParameters& p) {
   r.rejectUnknownKeys();
 }
 
+// Optional; used by the wake variants (core/wake_parameters.h). Read after the obstacles: d0's
+// default is half the first obstacle's spacing.
+void readWake(JsonReader r, SceneConfig& s) {
+  WakeParameters& w = s.wake;
+  const double h = s.sph.support_radius;
+  w.critical_reynolds = r.number("critical_reynolds", w.critical_reynolds, Range::nonNegative());
+  w.emission_frequency =
+      r.number("emission_frequency", w.emission_frequency, {0.0, 1.0e6, true, false});
+  w.max_segment_length = r.number("max_segment_length", w.max_segment_length, Range::positive());
+  w.region_length = r.number("region_length", w.region_length, Range::positive());
+  w.region_margin = r.number("region_margin", h, Range::nonNegative());
+  const double obstacle_spacing = s.obstacles.empty() ? s.sph.spacing : s.obstacles[0].spacing;
+  w.section_half_width = r.number("section_half_width", 0.5 * obstacle_spacing, Range::positive());
+  w.core_radius = r.number("core_radius", 0.5 * h, Range::positive());
+  w.vertex_offset = r.number("vertex_offset", w.vertex_offset, Range::closed(0.0, h));
+  w.circulation = r.choice("circulation", "physical", {"physical", "paper"}) == "paper"
+                      ? WakeParameters::Circulation::kPaper
+                      : WakeParameters::Circulation::kPhysical;
+  w.paper_scale = r.number("paper_scale", w.paper_scale, Range::positive());
+  w.ordering = r.choice("ordering", "angle", {"angle", "chain"}) == "chain"
+                   ? WakeParameters::Ordering::kChain
+                   : WakeParameters::Ordering::kAngle;
+  w.exact_segment =
+      r.choice("biot_savart", "midpoint", {"midpoint", "exact_segment"}) == "exact_segment";
+  w.self_induction = r.boolean("self_induction", w.self_induction);
+  w.superposition = r.choice("superposition", "replace", {"replace", "accumulate"}) == "accumulate"
+                        ? WakeParameters::Superposition::kAccumulate
+                        : WakeParameters::Superposition::kReplace;
+  w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
+  r.rejectUnknownKeys();
+  if (!(norm(s.flow_velocity) > 0.0))
+    r.fail("critical_reynolds", "wake synthesis needs a non-zero flow_velocity (v0)");
+  w.flow_velocity = s.flow_velocity;
+}
+
 void requireOrdered(const JsonReader& r, const std::string& key, const Vec3& lo, const Vec3& hi) {
   for (int a = 0; a < 3; ++a)
     if (!(hi[a] > lo[a]))
@@ -236,6 +271,7 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   if (top.has("channel")) readChannel(top.child("channel"), s);
   if (!s.channel) s.flow_velocity = top.vec3("flow_velocity", s.flow_velocity);
   readObstacles(top, s);
+  readWake(top.child("wake"), s);
   top.rejectUnknownKeys();
   return s;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/timing_column.h"
+#include "core/wake_parameters.h"
 
 namespace wake {
 
@@ -22,6 +23,7 @@ struct StepRecord {
   double max_density_ratio = 0.0;  // max rho / rho0
   double dt_cfl = 0.0;             // s
   double dt_force = 0.0;           // s
+  WakeDiagnostics wake;            // what the wake / surface tension stages did (0 without)
 };
 
 }  // namespace wake

@@ -34,6 +34,7 @@ void FluidParticles::add(const Vec3& x, const Vec3& v, double m, double rho,
   density.push_back(rho);
   pressure.push_back(0.0);
   id.push_back(particle_id);
+  induced_velocity.push_back({});
 }
 
 void FluidParticles::permute(std::span<const std::uint32_t> order) {
@@ -48,6 +49,7 @@ void FluidParticles::permute(std::span<const std::uint32_t> order) {
   permuteField(density, order, scalar_scratch);
   permuteField(pressure, order, scalar_scratch);
   permuteField(id, order, id_scratch);
+  permuteField(induced_velocity, order, vec_scratch);
 }
 
 void FluidParticles::removeIf(std::span<const std::uint8_t> remove) {
@@ -59,6 +61,7 @@ void FluidParticles::removeIf(std::span<const std::uint8_t> remove) {
   compactField(density, remove);
   compactField(pressure, remove);
   compactField(id, remove);
+  compactField(induced_velocity, remove);
 }
 
 }  // namespace wake

@@ -18,6 +18,10 @@ struct FluidParticles {
   std::vector<double> density;     // kg/m^3
   std::vector<double> pressure;    // Pa
   std::vector<std::uint32_t> id;   // stable identity: survives re-sorting, used for output order
+  // m/s, the part of `velocity` that the wake synthesis added in the last step (Eq. 9's u');
+  // zero outside the wake region and for variants without wake synthesis. Kept per particle so
+  // that the next step can take it out again instead of adding it up (METHOD.md section 7).
+  std::vector<Vec3> induced_velocity;
 
   std::size_t size() const { return position.size(); }
 

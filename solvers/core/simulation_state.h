@@ -1,6 +1,7 @@
 // Everything a pipeline's stages read and write during a step. The experiment runner owns it;
-// stages get it by reference. Variant-specific state (filaments, vortex particles) is held by the
-// variant's own stages, not here.
+// stages get it by reference. The wake elements (filaments, and the emission clock) live here
+// rather than inside the variants' stages because the output and the checkpoint must see them;
+// a stage's scratch space stays in the stage.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include "core/channel_flow.h"
 #include "core/cubic_spline_kernel.h"
 #include "core/fault_check.h"
+#include "core/filament_set.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
@@ -19,6 +21,7 @@
 #include "core/sph_parameters.h"
 #include "core/surface_tension_parameters.h"
 #include "core/vec3.h"
+#include "core/wake_parameters.h"
 
 namespace wake {
 
@@ -64,6 +67,7 @@ struct SimulationState {
   TimeStepParameters time_step;
   FaultLimits fault_limits;
   SurfaceTensionParameters surface_tension;  // read by variants with surface tension
+  WakeParameters wake;                       // read by the wake synthesis variants
   CubicSplineKernel kernel;
   Domain domain;
 
@@ -77,6 +81,12 @@ struct SimulationState {
   bool boundary_moved = true;             // set by obstacle motion; forces grid and volume rebuild
   std::vector<MovingBody> moving_bodies;  // empty: every boundary particle is static
   std::optional<ChannelFlow> channel;     // open-channel inflow/outflow, if the scene has one
+
+  // Wake synthesis (filament variants). Cv is recomputed from the obstacles every step.
+  FilamentSet filaments;             // alive filaments, nodes in m
+  double next_emission_time = 0.0;   // s, time of the next emission event (k / f)
+  Domain wake_region;                // Cv of the current step (m); empty box without obstacles
+  WakeDiagnostics wake_diagnostics;  // what the wake stages did in the last step
 
   int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps
   double time = 0.0;         // s

@@ -11,7 +11,7 @@
 
 #include "bindings.h"
 #include "vortex/biot_savart.h"
-#include "vortex/filament_set.h"
+#include "core/filament_set.h"
 
 namespace py = pybind11;
 

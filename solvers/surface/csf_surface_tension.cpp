@@ -73,6 +73,7 @@ Stage makeSurfaceTensionStage(const SurfaceTensionParameters& params,
           [params, field](SimulationState& state) {
             computeSurfaceGeometry(state, params, *field);
             applySurfaceTension(state, params.sigma, params.delta_scale, *field);
+            state.wake_diagnostics.surface_particles = field->surfaceCount();
           }};
 }
 

@@ -1,3 +1,4 @@
+#include "variants/filament_pipeline.h"
 #include "variants/surface_tension_pipeline.h"
 #include "variants/variant_registry.h"
 #include "variants/wcsph_stages.h"
@@ -11,6 +12,13 @@ VariantRegistry makeDefaultRegistry() {
   r.add({"wcsph_st",
          "WCSPH + CSF surface tension, the surface tension stage of the filament_st variant",
          makeWcsphSurfaceTensionPipeline});
+  r.add({"filament",
+         "WCSPH + vortex filament wake synthesis (Liao et al.), the paper's variant without "
+         "surface tension",
+         makeFilamentPipeline});
+  r.add({"filament_st",
+         "WCSPH + vortex filament wake synthesis + CSF surface tension, the paper's full method",
+         makeFilamentSurfaceTensionPipeline});
   return r;
 }
 

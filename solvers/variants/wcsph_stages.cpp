@@ -26,9 +26,11 @@ void appendSphForceStages(Pipeline& p, const SimulationState& state) {
       {"pressure and viscosity forces", TimingColumn::kSphSolver, computePressureViscosityForces});
 }
 
-void appendSphIntegrationStages(Pipeline& p, const SimulationState& state) {
+void appendSphIntegrationStages(Pipeline& p, const SimulationState& state,
+                                std::vector<Stage> after_time_step) {
   if (state.channel) p.append({"channel buffers", TimingColumn::kSphSolver, driveChannelBuffers});
   p.append({"time step", TimingColumn::kSphSolver, chooseTimeStep});
+  for (Stage& stage : after_time_step) p.append(std::move(stage));
   p.append({"integration", TimingColumn::kSphSolver, integrateSymplecticEuler});
   if (state.channel)
     p.append({"inflow and outflow", TimingColumn::kSphSolver, exchangeChannelLiquid});

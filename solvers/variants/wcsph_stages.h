@@ -3,6 +3,8 @@
 // tension), then appendSphIntegrationStages.
 #pragma once
 
+#include <vector>
+
 #include "core/pipeline.h"
 
 namespace wake {
@@ -14,8 +16,10 @@ namespace wake {
 // [obstacle motion,] neighbour search, boundary neighbourhoods, density, equation of state,
 // forces. Stages a scene does not need (no moving obstacle) are left out.
 void appendSphForceStages(Pipeline& pipeline, const SimulationState& state);
-// [channel buffers,] time step, symplectic Euler, [inflow and outflow,] fault check.
-void appendSphIntegrationStages(Pipeline& pipeline, const SimulationState& state);
+// [channel buffers,] time step, `after_time_step` (stages that need this step's dt before the
+// liquid moves), symplectic Euler, [inflow and outflow,] fault check.
+void appendSphIntegrationStages(Pipeline& pipeline, const SimulationState& state,
+                                std::vector<Stage> after_time_step = {});
 
 // Plain WCSPH: the two groups above, nothing in between.
 Pipeline makeWcsphPipeline(SimulationState& state);

@@ -1,11 +1,12 @@
-# Vortex filaments: the filament model, Biot-Savart evaluation (paper Eqs. 9-10), rings,
+# Vortex filaments (the FilamentSet itself is in core): Biot-Savart evaluation (paper Eqs. 9-10), rings,
 # self-induced advection, and separation detection (Eq. 4).
 add_library(wake_vortex STATIC
-  filament_set.cpp
   biot_savart.cpp
   vortex_ring.cpp
   self_induction.cpp
   separation_detection.cpp
+  vortex_particles.cpp
+  velocity_gradient.cpp
 )
 target_include_directories(wake_vortex PUBLIC ${CMAKE_SOURCE_DIR}/solvers)
 # wake_core: the simulation state read by separation detection (Eq. 4).

@@ -1,6 +1,7 @@
-#include "vortex/filament_set.h"
+#include "core/filament_set.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wake {
@@ -60,6 +61,34 @@ void FilamentSet::removeIf(std::span<const std::uint8_t> remove) {
   filaments_.resize(kept_filaments);
   nodes_.resize(kept_nodes);
   enabled_.resize(kept_nodes);
+}
+
+std::size_t FilamentSet::refine(double max_length) {
+  if (!(max_length > 0.0)) throw std::invalid_argument("FilamentSet::refine: max_length <= 0");
+  std::vector<Vec3> nodes;
+  std::vector<std::uint8_t> enabled;
+  nodes.reserve(nodes_.size());
+  enabled.reserve(nodes_.size());
+  for (Filament& f : filaments_) {
+    const std::size_t first = nodes.size();
+    for (std::size_t k = f.first_node; k < f.first_node + f.node_count; ++k) {
+      const Vec3 a = nodes_[k];
+      const Vec3 t = nodes_[nextNode(f, k)] - a;
+      // A switched-off segment induces nothing, however long; splitting it would only cost.
+      const auto pieces =
+          enabled_[k] ? static_cast<std::size_t>(std::ceil(norm(t) / max_length)) : std::size_t{1};
+      for (std::size_t p = 0; p < std::max<std::size_t>(pieces, 1); ++p) {
+        nodes.push_back(a + t * (static_cast<double>(p) / static_cast<double>(pieces)));
+        enabled.push_back(enabled_[k]);
+      }
+    }
+    f.first_node = first;
+    f.node_count = nodes.size() - first;
+  }
+  const std::size_t added = nodes.size() - nodes_.size();
+  nodes_.swap(nodes);
+  enabled_.swap(enabled);
+  return added;
 }
 
 void FilamentSet::clear() {

@@ -42,6 +42,13 @@ class FilamentSet {
   void removeIf(std::span<const std::uint8_t> remove);
   void clear();
 
+  // Splits every enabled segment longer than max_length (m, > 0) into equal pieces no longer
+  // than it (new nodes on the straight segment, so the induced field changes only by the better
+  // quadrature). Advected filaments stretch; the midpoint rule of Eq. 10 is accurate only while
+  // segments stay below about delta (validation/vortex_ring), and a stretched segment's midpoint
+  // term grows with its length. Disabled segments stay as they are. Returns the nodes added.
+  std::size_t refine(double max_length);
+
   std::size_t filamentCount() const { return filaments_.size(); }
   std::size_t nodeCount() const { return nodes_.size(); }
   std::size_t enabledSegmentCount() const;

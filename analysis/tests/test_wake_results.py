@@ -1,0 +1,33 @@
+"""Run.frame() on the frame layout with subgroups (filaments, vortex_particles) and wake-region
+attributes, as written by analysis/tests/synthetic_runs.py."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+sys.path.insert(0, str(HERE))
+from synthetic_runs import write_scene_run  # noqa: E402
+from wake_results import read_run  # noqa: E402
+
+
+def test_frame_returns_groups_as_nested_dicts(tmp_path):
+    run = read_run(write_scene_run(tmp_path / "f.h5", "filament", frames=2))
+    fr = run.frame(-1)
+    # Datasets and attributes as before.
+    assert fr["positions"].shape == fr["velocities"].shape and fr["time"] == 0.5
+    assert np.allclose(fr["wake_region_max"] - fr["wake_region_min"], [2.5, 2.0, 1.5])
+    fil = fr["filaments"]
+    assert isinstance(fil, dict) and set(fil) == {"nodes", "first", "count", "circulation", "core_radius",
+                                                  "segment_enabled"}
+    assert fil["nodes"].shape == (48, 3) and list(fil["first"]) == [0, 16, 32]
+    assert fil["segment_enabled"].dtype == np.uint8 and fil["segment_enabled"].sum() == 38
+    vp = read_run(write_scene_run(tmp_path / "v.h5", "vortex_particle", frames=1)).frame(0)["vortex_particles"]
+    assert vp["positions"].shape == vp["vorticity"].shape == (40, 3) and vp["volume"].shape == (40,)
+    # A variant without wake primitives has no groups at all.
+    plain = read_run(write_scene_run(tmp_path / "w.h5", "wcsph", frames=1)).frame(0)
+    assert "filaments" not in plain and "vortex_particles" not in plain
+    assert run.steps["filaments_alive"][0] == 3 and "total_circulation" in run.steps

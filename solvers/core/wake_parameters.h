@@ -1,0 +1,90 @@
+// Parameters of the turbulent wake synthesis (paper sections 4-5, Eqs. 4-10; METHOD.md sections
+// 5-7 and 9), shared by the filament and vortex particle variants so that they detect, emit and
+// superpose under identical rules. SI units. The scene's optional "wake" section sets them; the
+// loader resolves the 0 = "derived" defaults, so a state never holds a 0 there.
+#pragma once
+
+#include <cstdint>
+
+#include "core/vec3.h"
+
+namespace wake {
+
+struct WakeParameters {
+  // Re0 of Eq. 4: a wetted obstacle particle with Re_i > Re0 is a separation point.
+  double critical_reynolds = 2500.0;
+  // f, emission events per second of simulated time (the paper's f = 5); events at k / f, k >= 1.
+  double emission_frequency = 5.0;
+  // Ld of Eq. 5, m: a filament segment longer than this at birth is switched off for good.
+  double max_segment_length = 0.6;
+  // Lc, m: length of the wake formation region Cv behind the obstacles along v0.
+  double region_length = 15.0;
+  // m, added on every side of Cv's cross-section (and upstream) beyond the obstacles' bounds, so
+  // that the liquid touching the obstacle is inside. Scene default: h.
+  double region_margin = 0.0;
+  // d0, m: a section takes the obstacle particles within d0 of plane alpha; the alpha-slabs of an
+  // emission event are 2 d0 wide. Scene default: half the first obstacle's boundary spacing.
+  double section_half_width = 0.0;
+  // m: filament vertices are placed this far off the wall along the boundary particles' outward
+  // normals (0: on the section particles themselves, Fig. 3 literally). Scene default: 0.
+  double vertex_offset = 0.0;
+  // delta, m: core radius of filaments and vortex particles (Rosenhead-Moore / blob kernel).
+  // Scene default: h / 2.
+  double core_radius = 0.0;
+
+  // How a filament's circulation is set (METHOD.md section 6).
+  //  kPaper: Eqs. 6-7 literally, Gamma = paper_scale * |omega_s| pi delta^2 with
+  //    omega_s = Re_s (n_s x v_j) |d_sj| / (W(d_sj, h) V_s). Not dimensionally consistent
+  //    (Gamma in m^4/s); its size depends on the units, hence the scale factor.
+  //  kPhysical: the vorticity flux shed by a separating boundary layer during one emission
+  //    period, Gamma = U_e^2 / (2 f), U_e = |v_bar_s| the mean liquid speed relative to the
+  //    obstacle within h of s. The filaments one obstacle emits in one event share it (1/n each):
+  //    its shear layer sheds that much per period however many alpha-slabs it crosses.
+  enum class Circulation { kPhysical, kPaper };
+  Circulation circulation = Circulation::kPhysical;
+  double paper_scale = 1.0;
+
+  // How a section's vertices are ordered into a closed polygon (METHOD.md section 6).
+  //  kAngle: by angle around the section's centroid in plane alpha (star-shaped sections).
+  //  kChain: nearest-neighbour chaining from the separation point (any section; jumps between
+  //    disconnected pieces come out longer than Ld and are switched off).
+  enum class Ordering { kAngle, kChain };
+  Ordering ordering = Ordering::kAngle;
+
+  // Eq. 10 quadrature: false = midpoint rule (the paper), true = exact straight segment.
+  bool exact_segment = false;
+  // Filament vertices move with the interpolated SPH velocity; true adds the filaments' own
+  // induced velocity at the vertices (rings then travel by themselves).
+  bool self_induction = false;
+
+  // How Eq. 9's induced velocity u' enters the liquid inside Cv (METHOD.md section 7).
+  //  kReplace: v <- v - u'_previous + u'_now; the induced part never accumulates.
+  //  kAccumulate: v <- v + u'_now every step, Eq. 9 read as an increment (grows without bound
+  //    under a frozen filament; kept to show why kReplace is the default).
+  enum class Superposition { kReplace, kAccumulate };
+  Superposition superposition = Superposition::kReplace;
+
+  // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
+  // the artificial dissipation term, s.
+  double vortex_half_life = 1.0;
+
+  // v0, the liquid's velocity relative to the obstacles, m/s (scene "flow_velocity" or the
+  // channel speed). Plane alpha's normal and Cv's direction.
+  Vec3 flow_velocity{1.0, 0.0, 0.0};
+};
+
+// What the wake stages did in the step just taken; written to the per-step table. Zero for
+// variants without the stage.
+struct WakeDiagnostics {
+  std::uint64_t separation_points = 0;  // obstacle particles with Re_i > Re0 this step
+  std::uint64_t filaments_emitted = 0;  // filaments born this step
+  std::uint64_t filaments_alive = 0;    // after this step's removals
+  std::uint64_t filament_nodes = 0;     // nodes of the alive filaments
+  std::uint64_t vortex_particles = 0;   // alive vortex particles
+  std::uint64_t liquid_in_region = 0;   // liquid particles in Cv this step
+  std::uint64_t surface_particles = 0;  // liquid in the surface set B (surface tension stage)
+  double total_circulation = 0.0;       // sum of Gamma over alive filaments, m^2/s
+  double max_induced_speed = 0.0;       // max |u'| applied to the liquid this step, m/s
+};
+
+}  // namespace wake

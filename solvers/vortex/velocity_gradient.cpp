@@ -1,0 +1,77 @@
+#include "vortex/velocity_gradient.h"
+
+#include <cstddef>
+#include <stdexcept>
+
+#include "core/neighbour_lists.h"
+
+namespace wake {
+namespace {
+
+// About 40 neighbours per point: below this many points the whole call takes less time than
+// starting the OpenMP team.
+constexpr std::size_t kMinPointsForThreads = 2048;
+
+Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
+                const FluidParticles& fluid, const CubicSplineKernel& kernel) {
+  const double h = kernel.supportRadius();
+  // Pass 1: Shepard means of velocity and position over the particles strictly inside the support
+  // (a grid radius larger than h may list particles where W = 0; they do not count).
+  double weight = 0.0;
+  Vec3 u_bar, x_bar;
+  int count = 0;
+  for (const std::uint32_t j : neighbours) {
+    const double r = norm(x - fluid.position[j]);
+    if (r >= h) continue;
+    const double vw = fluid.mass[j] / fluid.density[j] * kernel.value(r);
+    weight += vw;
+    u_bar += vw * fluid.velocity[j];
+    x_bar += vw * fluid.position[j];
+    ++count;
+  }
+  if (count < kMinGradientNeighbours || !(weight > 0.0)) return {};
+  u_bar = u_bar / weight;
+  x_bar = x_bar / weight;
+
+  // Pass 2: A and L, both centred on the Shepard means (see the header for why).
+  Mat3 a, l;
+  for (const std::uint32_t j : neighbours) {
+    const Vec3 xij = x - fluid.position[j];
+    const double r = norm(xij);
+    if (r >= h) continue;
+    const Vec3 vgrad = (fluid.mass[j] / fluid.density[j]) * kernel.gradient(xij, r);
+    a += outer(fluid.velocity[j] - u_bar, vgrad);
+    l += outer(fluid.position[j] - x_bar, vgrad);
+  }
+  const double det = determinant(l);
+  if (!(det != 0.0)) return {};
+  const Mat3 l_inv = adjugate(l) * (1.0 / det);
+  if (!(frobeniusNorm(l) * frobeniusNorm(l_inv) <= kMaxGradientConditionNumber)) return {};
+  return a * l_inv;
+}
+
+}  // namespace
+
+void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
+                         const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                         std::span<Mat3> out) {
+  if (out.size() != points.size()) {
+    throw std::invalid_argument("sphVelocityGradient: points and out differ in size");
+  }
+  if (fluid_grid.pointCount() != fluid.size()) {
+    throw std::invalid_argument("sphVelocityGradient: grid was not built over fluid.position");
+  }
+  if (fluid_grid.radius() < kernel.supportRadius()) {
+    throw std::invalid_argument("sphVelocityGradient: grid radius is smaller than the kernel's h");
+  }
+  NeighbourLists lists;
+  fluid_grid.query(points, lists);
+  const auto n = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(static) if (points.size() >= kMinPointsForThreads)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    out[i] = gradientAt(points[i], lists.of(i), fluid, kernel);
+  }
+}
+
+}  // namespace wake

@@ -1,0 +1,46 @@
+// Velocity gradient of the SPH liquid at arbitrary points (the vortex particles' positions), for
+// the vortex stretching term of the vortex particle baseline (Shao et al. 2013, reconstructed,
+// METHOD.md section 9).
+//
+// First-order corrected (renormalised) SPH gradient, exact for linear velocity fields even where
+// the kernel support is cut by the free surface or the edge of the liquid:
+//   G = A L^-1,  G_ab = d u_a / d x_b,
+//   A = sum_j V_j (u_j - u_bar) (x) gradW(x - x_j),
+//   L = sum_j V_j (x_j - x_bar) (x) gradW(x - x_j),
+// with V_j = m_j / rho_j, gradW the gradient with respect to x, and u_bar, x_bar the Shepard means
+// sum_j V_j W_j (u_j, x_j) / sum_j V_j W_j. Centring u and x on the same weighted mean is what
+// makes G exact: for u = B x + c one gets u_j - u_bar = B (x_j - x_bar), so A = B L term by term.
+// (Centring x on the evaluation point x instead, with u on u_bar, is off by
+// B (x - x_bar) (x) sum_j V_j gradW_j, which is nonzero wherever the support is cut.)
+#pragma once
+
+#include <span>
+
+#include "core/cubic_spline_kernel.h"
+#include "core/fluid_particles.h"
+#include "core/neighbour_search.h"
+#include "core/vec3.h"
+#include "vortex/mat3.h"
+
+namespace wake {
+
+// A point gets G = 0 when fewer than this many liquid particles lie strictly within h: three or
+// fewer neighbours cannot span the three directions L needs.
+inline constexpr int kMinGradientNeighbours = 4;
+
+// ... or when L is near singular: cond_F(L) = |L|_F |L^-1|_F above this (3 for L = I, the value
+// of a full kernel support). A larger condition number means measurement noise in u is amplified
+// by that factor, so a zero gradient (no stretching) is the safer answer there.
+inline constexpr double kMaxGradientConditionNumber = 1e4;
+
+// points: M query positions (m). fluid: the liquid (position m, velocity m/s, mass kg, density
+// kg/m^3 > 0). fluid_grid: built by the caller over fluid.position (NeighbourSearch::build, or
+// adoptZOrder after a re-sort) with radius >= kernel.supportRadius(). out: M matrices (1/s),
+// out[k](a, b) = d u_a / d x_b at points[k]; overwritten. Deterministic for any thread count.
+// Throws std::invalid_argument if out.size() != points.size(), the grid was built over a
+// different number of points than fluid.size(), or the grid radius is smaller than h.
+void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
+                         const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                         std::span<Mat3> out);
+
+}  // namespace wake

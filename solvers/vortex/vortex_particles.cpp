@@ -1,0 +1,187 @@
+#include "vortex/vortex_particles.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace wake {
+namespace {
+
+template <class T>
+void compactField(std::vector<T>& field, std::span<const std::uint8_t> remove) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < field.size(); ++i)
+    if (!remove[i]) field[out++] = field[i];
+  field.resize(out);
+}
+
+// Points are processed in tiles copied to structure-of-arrays form with the point loop innermost,
+// so each particle's constants are broadcast once and the loop vectorises (as in biot_savart.cpp).
+constexpr std::size_t kTile = 128;
+
+struct Tile {
+  alignas(64) std::array<double, kTile> px, py, pz, ux, uy, uz;
+};
+
+// One particle with its strength folded in: w = V_p omega_p / (4 pi), m^4/s.
+struct PackedParticle {
+  double x, y, z, wx, wy, wz;
+};
+
+std::vector<PackedParticle> packParticles(const VortexParticles& vp) {
+  std::vector<PackedParticle> out(vp.size());
+  const double inv4pi = 1.0 / (4.0 * std::numbers::pi);
+  for (std::size_t p = 0; p < vp.size(); ++p) {
+    const Vec3 w = (vp.volume[p] * inv4pi) * vp.omega[p];
+    out[p] = {vp.position[p].x, vp.position[p].y, vp.position[p].z, w.x, w.y, w.z};
+  }
+  return out;
+}
+
+// w x r / (|r|^2 + delta^2)^(3/2), r = x_k - x_p, summed in particle order for every lane.
+void blobTile(std::span<const PackedParticle> particles, double delta2, Tile& tile) {
+  tile.ux.fill(0.0);
+  tile.uy.fill(0.0);
+  tile.uz.fill(0.0);
+  for (const PackedParticle& s : particles) {
+    const double ax = s.x, ay = s.y, az = s.z, wx = s.wx, wy = s.wy, wz = s.wz;
+#pragma omp simd
+    for (std::size_t i = 0; i < kTile; ++i) {
+      const double rx = tile.px[i] - ax, ry = tile.py[i] - ay, rz = tile.pz[i] - az;
+      const double d2 = rx * rx + ry * ry + rz * rz + delta2;
+      const double f = 1.0 / (d2 * std::sqrt(d2));
+      tile.ux[i] += f * (wy * rz - wz * ry);
+      tile.uy[i] += f * (wz * rx - wx * rz);
+      tile.uz[i] += f * (wx * ry - wy * rx);
+    }
+  }
+}
+
+// A thread gets at least this many pair interactions (about 1 ms); below it, starting threads
+// costs more than it saves (same reasoning and threshold as biot_savart.cpp).
+constexpr std::size_t kMinPairsPerThread = std::size_t{1} << 20;
+
+int threadsFor(std::size_t pairs, std::size_t tiles, int requested) {
+  const std::size_t wanted = requested > 0 ? static_cast<std::size_t>(requested)
+                                           : static_cast<std::size_t>(omp_get_max_threads());
+  const std::size_t useful = std::max<std::size_t>(1, std::min(tiles, pairs / kMinPairsPerThread));
+  return static_cast<int>(std::min(wanted, useful));
+}
+
+bool isFinite(const Mat3& m) {
+  return std::all_of(m.a.begin(), m.a.end(), [](double v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+void VortexParticles::add(const Vec3& x, const Vec3& omega_p, double V, double t) {
+  if (!(V > 0.0) || !std::isfinite(V) || !std::isfinite(t) || !isFinite(x) || !isFinite(omega_p)) {
+    throw std::invalid_argument("VortexParticles::add: needs V > 0 and finite values");
+  }
+  position.push_back(x);
+  omega.push_back(omega_p);
+  volume.push_back(V);
+  birth_time.push_back(t);
+}
+
+void VortexParticles::removeIf(std::span<const std::uint8_t> remove) {
+  if (remove.size() != size()) {
+    throw std::invalid_argument("VortexParticles::removeIf: flag count differs from size()");
+  }
+  compactField(position, remove);
+  compactField(omega, remove);
+  compactField(volume, remove);
+  compactField(birth_time, remove);
+}
+
+void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
+                         double delta, std::span<Vec3> out, int threads) {
+  if (out.size() != points.size()) {
+    throw std::invalid_argument("blobInducedVelocity: points and out differ in size");
+  }
+  if (!(delta > 0.0) || !std::isfinite(delta)) {
+    throw std::invalid_argument("blobInducedVelocity: delta must be positive and finite");
+  }
+  const std::vector<PackedParticle> packed = packParticles(particles);
+  const double delta2 = delta * delta;
+  const std::size_t n = points.size();
+  const std::size_t tiles = (n + kTile - 1) / kTile;
+  const auto tile_count = static_cast<std::ptrdiff_t>(tiles);
+  const int team = threadsFor(n * packed.size(), tiles, threads);
+
+#pragma omp parallel num_threads(team)
+  {
+    Tile tile;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t t = 0; t < tile_count; ++t) {
+      const std::size_t begin = static_cast<std::size_t>(t) * kTile;
+      const std::size_t count = std::min(kTile, n - begin);
+      // A partial last tile is padded with its last point so every point takes the same
+      // (vectorised) path; the padded lanes' results are discarded.
+      for (std::size_t i = 0; i < kTile; ++i) {
+        const Vec3& p = points[begin + std::min(i, count - 1)];
+        tile.px[i] = p.x;
+        tile.py[i] = p.y;
+        tile.pz[i] = p.z;
+      }
+      blobTile(packed, delta2, tile);
+      for (std::size_t i = 0; i < count; ++i) out[begin + i] = {tile.ux[i], tile.uy[i], tile.uz[i]};
+    }
+  }
+}
+
+void dissipateVorticity(VortexParticles& particles, double half_life, double dt) {
+  if (!(half_life > 0.0)) {
+    throw std::invalid_argument("dissipateVorticity: half_life must be positive");
+  }
+  if (!(dt >= 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("dissipateVorticity: dt must be finite and non-negative");
+  }
+  // Exact decay rather than an explicit Euler step: the factor is in (0, 1] for any dt, and a
+  // sequence of steps composes to exactly the decay over their total time.
+  const double factor = std::exp2(-dt / half_life);
+  for (Vec3& w : particles.omega) w *= factor;
+}
+
+Mat3 matrixExponential(const Mat3& m) {
+  // Scale so that |m / 2^s|_F <= 1/2 (the Frobenius norm bounds the spectral one); there a Taylor
+  // polynomial of degree 14 has truncation error below 0.5^15 / 15! ~ 2e-17; then square s times.
+  int exponent = 0;
+  std::frexp(frobeniusNorm(m), &exponent);  // |m|_F = f 2^exponent, f in [1/2, 1)
+  const int s = std::max(0, exponent + 1);
+  const Mat3 x = m * std::ldexp(1.0, -s);
+  constexpr int kDegree = 14;
+  // Horner form: I + x (I + x/2 (I + x/3 (... (I + x/14)))).
+  Mat3 e = Mat3::identity();
+  for (int k = kDegree; k >= 1; --k) e = Mat3::identity() + (x * e) * (1.0 / k);
+  for (int i = 0; i < s; ++i) e = e * e;
+  return e;
+}
+
+void stretchVorticity(VortexParticles& particles, std::span<const Mat3> velocity_gradient,
+                      double dt) {
+  if (velocity_gradient.size() != particles.size()) {
+    throw std::invalid_argument("stretchVorticity: one velocity gradient per particle needed");
+  }
+  if (!(dt >= 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("stretchVorticity: dt must be finite and non-negative");
+  }
+  if (!std::all_of(velocity_gradient.begin(), velocity_gradient.end(),
+                   [](const Mat3& g) { return isFinite(g); })) {
+    throw std::invalid_argument("stretchVorticity: non-finite velocity gradient");
+  }
+  // With G frozen over the step, d omega/dt = G omega is linear with the exact solution
+  // exp(G dt) omega. Using it (instead of Euler or RK4) leaves only the error of freezing G: a
+  // steady strain is integrated exactly for any dt, and the step is stable however stiff G is.
+  // For 3 x 3 matrices it costs a few hundred flops per particle, small beside the SPH sums
+  // that produced G.
+  for (std::size_t p = 0; p < particles.size(); ++p) {
+    particles.omega[p] = matrixExponential(velocity_gradient[p] * dt) * particles.omega[p];
+  }
+}
+
+}  // namespace wake

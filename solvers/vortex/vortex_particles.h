@@ -1,0 +1,63 @@
+// Vortex particles of the vortex particle baseline (Shao et al. 2013, reconstructed, METHOD.md
+// section 9): liquid particles shed from an obstacle become vortex particles carrying a vorticity
+// omega_p and a volume V_p. Their vorticity evolves by vortex stretching and an artificial decay,
+// and they induce a fluctuating velocity on the liquid through a regularised Biot-Savart sum.
+//
+// Structure of arrays: one contiguous array per field, index p is one particle; vector fields are
+// std::vector<Vec3>, i.e. 3 x N column-major doubles.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec3.h"
+#include "vortex/mat3.h"
+
+namespace wake {
+
+struct VortexParticles {
+  std::vector<Vec3> position;      // m
+  std::vector<Vec3> omega;         // vorticity, 1/s
+  std::vector<double> volume;      // V_p, m^3 (> 0)
+  std::vector<double> birth_time;  // simulation time of emission, s
+
+  std::size_t size() const { return position.size(); }
+
+  // Appends one particle. Throws std::invalid_argument unless V > 0 and every value is finite.
+  void add(const Vec3& x, const Vec3& omega_p, double V, double t);
+
+  // Removes the particles whose flag is set (remove.size() == size()), keeping the others'
+  // relative order. Throws std::invalid_argument on a size mismatch.
+  void removeIf(std::span<const std::uint8_t> remove);
+};
+
+// The fluctuating velocity of the vortex particle method (METHOD.md section 9), the Biot-Savart
+// law regularised by a blob of core radius delta:
+//   u'(x_k) = 1/(4 pi) sum_p V_p omega_p x (x_k - x_p) / (|x_k - x_p|^2 + delta^2)^(3/2).
+// points: M positions (m); out: M velocities (m/s), overwritten; delta in m (> 0, finite).
+// Each point's sum runs in particle order, so the result is bit-identical for any thread count;
+// threads (0: OpenMP default) are used only from about 1e6 pairs per thread.
+// Throws std::invalid_argument if out.size() != points.size() or delta is not positive.
+void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
+                         double delta, std::span<Vec3> out, int threads = 0);
+
+// Artificial dissipation: omega_p *= 2^(-dt / half_life), the exact solution of
+// d omega/dt = -(ln 2 / half_life) omega over dt, so any step sequence summing to half_life halves
+// omega up to round-off. half_life in s (> 0; +inf means no decay), dt in s (>= 0).
+// Throws std::invalid_argument otherwise.
+void dissipateVorticity(VortexParticles& particles, double half_life, double dt);
+
+// Vortex stretching d omega/dt = (omega . nabla) u = G omega, G(a, b) = d u_a / d x_b, with
+// velocity_gradient[p] (1/s) the gradient at particle p (size() entries; e.g. from
+// sphVelocityGradient) held constant over the step dt (s, >= 0): omega_p <- exp(G dt) omega_p.
+// Throws std::invalid_argument on a size mismatch, dt < 0 or a non-finite gradient (checked
+// before any particle is changed).
+void stretchVorticity(VortexParticles& particles, std::span<const Mat3> velocity_gradient,
+                      double dt);
+
+// exp(m) by scaling and squaring with a Taylor polynomial; relative error near round-off.
+// Exposed for the tests and for callers that apply the same step to many vectors.
+Mat3 matrixExponential(const Mat3& m);
+
+}  // namespace wake

@@ -1,0 +1,48 @@
+// Sampling a vortex filament on an obstacle section (paper section 4.1, Fig. 3, Eq. 5; METHOD.md
+// section 6). At separation point s, plane alpha_s passes through s with normal e = v0/|v0|;
+// plane beta is horizontal at the highest liquid particle touching the section (the free surface
+// there). The filament's vertices are the obstacle's boundary particles within d0 of alpha_s and
+// below beta, ordered into a closed polygon; segments longer than Ld are switched off (Eq. 5),
+// which removes the segment that would jump across the part of the section above the surface.
+// Positions in m. z is up (gravity along -z).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/boundary_particles.h"
+#include "core/fluid_particles.h"
+#include "core/neighbour_lists.h"
+#include "core/neighbour_search.h"
+#include "core/vec3.h"
+#include "core/wake_parameters.h"
+
+namespace wake {
+
+// Boundary slots b of the same body as s with |e . (x_b - x_s)| < d0, ascending. e: unit normal
+// of alpha_s; d0 > 0 in m.
+std::vector<std::uint32_t> sectionParticles(const BoundaryParticles& boundary, std::uint32_t s,
+                                            const Vec3& e, double d0);
+
+// Height of plane beta, m: the largest z of the liquid particles within h (the grid's radius) of
+// any of `section` (positions), or -infinity when none is wetted. `fluid_grid` must be built
+// over `fluid.position`; `scratch` is work space.
+double sectionSurfaceHeight(std::span<const Vec3> section, const FluidParticles& fluid,
+                            const NeighbourSearch& fluid_grid, NeighbourLists& scratch);
+
+// A permutation of 0..points.size()-1 visiting `points` (m) once each around a closed polygon
+// in the plane with normal e (unit):
+//  kAngle: ascending angle around the points' centroid, projected onto the plane (ties by index);
+//  kChain: from points[start], always on to the nearest unvisited point (ties by index).
+std::vector<std::size_t> orderPolygon(std::span<const Vec3> points, const Vec3& e,
+                                      WakeParameters::Ordering ordering, std::size_t start);
+
+// Reverses `nodes` (a closed polygon) in place when its tangent at node k, p_k+1 - p_k-1, points
+// against `direction`; returns true if it did. Needs >= 3 nodes.
+bool orientPolygon(std::vector<Vec3>& nodes, std::size_t k, const Vec3& direction);
+
+// Index of the node nearest to x (the first of equals). nodes must not be empty.
+std::size_t nearestNode(std::span<const Vec3> nodes, const Vec3& x);
+
+}  // namespace wake

@@ -1,0 +1,136 @@
+#include "wake/filament_wake_stages.h"
+
+#include <cmath>
+
+#include "core/simulation_state.h"
+#include "vortex/biot_savart.h"
+#include "wake/filament_emission.h"
+#include "wake/induced_velocity_superposition.h"
+#include "wake/liquid_velocity_sampling.h"
+#include "wake/wake_region.h"
+
+namespace wake {
+
+struct FilamentWakeWork {
+  std::shared_ptr<SeparationResult> separation = std::make_shared<SeparationResult>();
+  NeighbourLists scratch;
+  SuperpositionWork superposition;
+  std::vector<Vec3> node_velocity, self_velocity;
+  std::vector<std::uint8_t> wet, remove;
+};
+
+std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region) {
+  std::vector<std::uint8_t> remove(filaments.filamentCount(), 0);
+  std::size_t removed = 0;
+  for (std::size_t f = 0; f < filaments.filamentCount(); ++f) {
+    Vec3 c{};
+    const auto nodes = filaments.nodes(f);
+    for (const Vec3& p : nodes) c += p;
+    c = c / static_cast<double>(nodes.size());
+    remove[f] = region.contains(c) ? 0 : 1;
+    removed += remove[f];
+  }
+  if (removed) filaments.removeIf(remove);
+  return removed;
+}
+
+namespace {
+
+BiotSavartOptions biotSavartOptions(const WakeParameters& w) {
+  return {w.exact_segment ? BiotSavartMethod::kExactSegment : BiotSavartMethod::kMidpoint, 0};
+}
+
+void countFilaments(SimulationState& s) {
+  WakeDiagnostics& d = s.wake_diagnostics;
+  d.filaments_alive = s.filaments.filamentCount();
+  d.filament_nodes = s.filaments.nodeCount();
+  d.total_circulation = 0.0;
+  for (const Filament& f : s.filaments.filaments()) d.total_circulation += f.circulation;
+}
+
+void synthesise(SimulationState& s, FilamentWakeWork& work) {
+  const WakeParameters& w = s.wake;
+  WakeDiagnostics& d = s.wake_diagnostics;
+  removeInducedVelocity(s.fluid, w.superposition);
+  s.wake_region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
+  detectSeparation(s, w.critical_reynolds, *work.separation);
+  d.separation_points = work.separation->points.size();
+  d.filaments_emitted = 0;
+  // Emission events at t = k / f; the first step starting at or after an event emits once.
+  if (s.time + 1e-9 / w.emission_frequency >= s.next_emission_time) {
+    d.filaments_emitted = emitFilaments(s, *work.separation, s.filaments, work.scratch);
+    s.next_emission_time =
+        (std::floor(s.time * w.emission_frequency + 1e-9) + 1.0) / w.emission_frequency;
+  }
+  InducedVelocityField field;
+  if (s.filaments.filamentCount() > 0)
+    field = [&s, options = biotSavartOptions(w)](std::span<const Vec3> points,
+                                                 std::span<Vec3> out) {
+      inducedVelocity(s.filaments, points, out, options);
+    };
+  const SuperpositionResult r =
+      addInducedVelocity(s.fluid, s.wake_region, field, work.superposition);
+  d.liquid_in_region = r.liquid_in_region;
+  d.max_induced_speed = r.max_induced_speed;
+  countFilaments(s);
+}
+
+void advect(SimulationState& s, FilamentWakeWork& work) {
+  FilamentSet& fs = s.filaments;
+  if (fs.filamentCount() == 0) {
+    countFilaments(s);
+    return;
+  }
+  const std::span<Vec3> nodes = fs.nodes();
+  work.node_velocity.resize(nodes.size());
+  work.wet.resize(nodes.size());
+  sampleLiquidVelocity(nodes, s.fluid, s.fluid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
+                       work.scratch);
+  if (s.wake.self_induction) {
+    work.self_velocity.resize(nodes.size());
+    inducedVelocity(fs, nodes, work.self_velocity, biotSavartOptions(s.wake));
+  }
+  // A vertex out of the liquid (above the local surface, below beta) has no SPH velocity; it
+  // moves with the mean of its filament's wet vertices so the polygon stays together. A filament
+  // with no wet vertex has left the liquid and is removed.
+  work.remove.assign(fs.filamentCount(), 0);
+  for (std::size_t f = 0; f < fs.filamentCount(); ++f) {
+    const Filament& fil = fs.filament(f);
+    Vec3 mean{};
+    std::size_t wet = 0;
+    for (std::size_t k = fil.first_node; k < fil.first_node + fil.node_count; ++k)
+      if (work.wet[k]) {
+        mean += work.node_velocity[k];
+        ++wet;
+      }
+    if (wet == 0) {
+      work.remove[f] = 1;
+      continue;
+    }
+    mean = mean / static_cast<double>(wet);
+    for (std::size_t k = fil.first_node; k < fil.first_node + fil.node_count; ++k) {
+      Vec3 v = work.wet[k] ? work.node_velocity[k] : mean;
+      if (s.wake.self_induction) v += work.self_velocity[k];
+      nodes[k] += v * s.dt;
+    }
+  }
+  fs.removeIf(work.remove);
+  removeFilamentsOutside(fs, s.wake_region);
+  fs.refine(s.wake.core_radius);
+  countFilaments(s);
+}
+
+}  // namespace
+
+FilamentWakeStages makeFilamentWakeStages() {
+  auto work = std::make_shared<FilamentWakeWork>();
+  FilamentWakeStages out;
+  out.separation = work->separation;
+  out.synthesis = {"wake synthesis", TimingColumn::kTurbulentWakeSynthesis,
+                   [work](SimulationState& s) { synthesise(s, *work); }};
+  out.advection = {"filament advection", TimingColumn::kTurbulentWakeSynthesis,
+                   [work](SimulationState& s) { advect(s, *work); }};
+  return out;
+}
+
+}  // namespace wake

@@ -1,0 +1,36 @@
+// The turbulent wake synthesis stages of the filament variants (paper section 4; Table 1's
+// "turbulent wake synthesis" column). Two stages, because the second needs the step's dt:
+//  "wake synthesis", after the SPH forces: Cv from the obstacles' current positions, separation
+//    detection (Eq. 4), an emission event when the clock reaches the next k / f (Fig. 3, Eqs.
+//    5-7), and the induced velocity of the alive filaments superposed on the liquid in Cv
+//    (Eqs. 9-10) without accumulation;
+//  "filament advection", after the time step is chosen: vertices move with the interpolated SPH
+//    velocity (plus self-induction if enabled); filaments whose centroid leaves Cv, or with no
+//    vertex in liquid, are removed.
+// The filaments and the emission clock live in SimulationState (output, checkpoint).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/pipeline.h"
+#include "core/simulation_state.h"
+#include "vortex/separation_detection.h"
+
+namespace wake {
+
+// Scratch space of the stages and the last step's separation result (for diagnostics/tests).
+struct FilamentWakeWork;
+
+struct FilamentWakeStages {
+  Stage synthesis;
+  Stage advection;
+  std::shared_ptr<const SeparationResult> separation;  // of the last step
+};
+
+FilamentWakeStages makeFilamentWakeStages();
+
+// Removes filaments whose node centroid lies outside `region`; returns how many.
+std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region);
+
+}  // namespace wake

@@ -1,0 +1,36 @@
+#include "wake/induced_velocity_superposition.h"
+
+#include <algorithm>
+
+namespace wake {
+
+void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode) {
+  if (mode == WakeParameters::Superposition::kReplace)
+    for (std::size_t i = 0; i < fluid.size(); ++i) fluid.velocity[i] -= fluid.induced_velocity[i];
+  std::fill(fluid.induced_velocity.begin(), fluid.induced_velocity.end(), Vec3{});
+}
+
+SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
+                                       const InducedVelocityField& field, SuperpositionWork& work) {
+  work.slots.clear();
+  work.points.clear();
+  for (std::size_t i = 0; i < fluid.size(); ++i)
+    if (region.contains(fluid.position[i])) {
+      work.slots.push_back(static_cast<std::uint32_t>(i));
+      work.points.push_back(fluid.position[i]);
+    }
+  SuperpositionResult result;
+  result.liquid_in_region = work.slots.size();
+  if (!field || work.points.empty()) return result;
+  work.induced.assign(work.points.size(), Vec3{});
+  field(work.points, work.induced);
+  for (std::size_t q = 0; q < work.slots.size(); ++q) {
+    const std::uint32_t i = work.slots[q];
+    fluid.velocity[i] += work.induced[q];
+    fluid.induced_velocity[i] = work.induced[q];
+    result.max_induced_speed = std::max(result.max_induced_speed, norm(work.induced[q]));
+  }
+  return result;
+}
+
+}  // namespace wake

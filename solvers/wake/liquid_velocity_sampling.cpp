@@ -1,0 +1,30 @@
+#include "wake/liquid_velocity_sampling.h"
+
+#include <stdexcept>
+
+namespace wake {
+
+void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
+                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                          double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
+                          NeighbourLists& scratch) {
+  if (velocities.size() != points.size() || wet.size() != points.size())
+    throw std::invalid_argument("sampleLiquidVelocity: one velocity and flag per point");
+  fluid_grid.query(points, scratch);
+  const auto m = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(static) if (m > 4096)
+  for (std::ptrdiff_t k = 0; k < m; ++k) {
+    double weight = 0.0;
+    Vec3 sum{};
+    for (const std::uint32_t j : scratch.of(static_cast<std::size_t>(k))) {
+      const double w =
+          fluid.mass[j] / fluid.density[j] * kernel.value(norm(points[k] - fluid.position[j]));
+      weight += w;
+      sum += (fluid.velocity[j] + fluid.acceleration[j] * dt) * w;
+    }
+    wet[k] = weight > 0.0 ? 1 : 0;
+    velocities[k] = weight > 0.0 ? sum / weight : Vec3{};
+  }
+}
+
+}  // namespace wake

@@ -1,0 +1,26 @@
+// The SPH velocity of the liquid at arbitrary points (filament vertices), Shepard-normalised:
+// u(x) = sum_j V_j W(x - x_j) (v_j + dt a_j) / sum_j V_j W(x - x_j), V_j = m_j / rho_j, over
+// liquid j within h. v_j + dt a_j is the velocity symplectic Euler moves j with in this step, so
+// a vertex moves like the liquid around it. Only liquid enters: boundary particles of a no-slip
+// wall would pull a vertex born on the wall to rest there (METHOD.md section 7).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "core/cubic_spline_kernel.h"
+#include "core/fluid_particles.h"
+#include "core/neighbour_lists.h"
+#include "core/neighbour_search.h"
+#include "core/vec3.h"
+
+namespace wake {
+
+// points, velocities: M entries each (m, m/s); wet: M flags, 1 where any liquid lies within h
+// (velocities[k] is 0 where wet[k] is 0). fluid_grid must be built over fluid.position.
+void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
+                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                          double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
+                          NeighbourLists& scratch);
+
+}  // namespace wake

@@ -1,0 +1,26 @@
+// The wake formation region Cv (paper section 5; METHOD.md section 7): a box that starts at the
+// obstacles' upstream side and reaches Lc beyond their downstream side along v0, as wide and as
+// high as the obstacles plus a margin. Filaments leaving it are removed; only liquid inside it
+// receives induced velocity. All variants use the same Cv, so the wake metrics compare alike.
+#pragma once
+
+#include "core/boundary_particles.h"
+#include "core/simulation_state.h"
+#include "core/vec3.h"
+#include "core/wake_parameters.h"
+
+namespace wake {
+
+// Cv for the obstacle particles (body != 0) of `boundary` at their current positions: the
+// axis-aligned box that holds the obstacles' bounding box B, B shifted by Lc along v0/|v0|, and
+// everything between, grown by `margin` (m) on every side. For v0 along an axis this is the
+// cuboid of the paper; for other directions the axis-aligned box around that cuboid.
+// Returns an empty box (min > max) when there are no obstacle particles.
+Domain wakeRegion(const BoundaryParticles& boundary, const Vec3& flow_velocity,
+                  double region_length, double margin);
+
+inline bool isEmpty(const Domain& box) {
+  return box.min.x > box.max.x;
+}
+
+}  // namespace wake
