@@ -15,6 +15,8 @@ bash "$root/scripts/fuzz_smoke.sh" || status=1
 
 python_tests=("$root/analysis/tests" "$root/paper_figures/tests" "$root/experiments/matrix/tests")
 [[ -d "$root/tests/python" ]] && python_tests+=("$root/tests/python")
+# Bad input and faults against the built wake-run (the README's table, one test per row).
+python_tests+=("$root/tests/runner/test_bad_input.py")
 WAKE_BUILD_DIR="$build" WAKE_PYTHON_DIR="$build/python" WAKE_REQUIRE_MODULE=1 \
   /usr/bin/python3 -m pytest -q -p no:cacheprovider "${python_tests[@]}" || status=1
 exit $status

@@ -105,7 +105,7 @@ def write_scene_run(path, variant, scene="cylinder_static_quick", frames=3, movi
             s[c + "_ms"] = np.full(steps, 1.0 if c in columns else 0.0)
         s["total_ms"], s["output_ms"] = np.full(steps, float(len(columns))), np.zeros(steps)
         wake = variant != "wcsph"
-        for c, val in (("separation_points", 12), ("filaments_emitted", 3 if "filament" in variant else 0),
+        for c, val in (("separation_points", 12), ("elements_emitted", 3 if "filament" in variant else 0),
                        ("filaments_alive", 3 if "filament" in variant else 0),
                        ("filament_nodes", 48 if "filament" in variant else 0),
                        ("vortex_particles", 40 if variant == "vortex_particle" else 0),

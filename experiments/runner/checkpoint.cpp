@@ -135,6 +135,10 @@ std::string payloadOf(const Checkpoint& c) {
   w.putArray(std::vector<Vec3>(c.filaments.nodes().begin(), c.filaments.nodes().end()));
   w.putArray(std::vector<std::uint8_t>(c.filaments.segmentEnabled().begin(),
                                        c.filaments.segmentEnabled().end()));
+  w.putArray(c.vortex_particles.position);
+  w.putArray(c.vortex_particles.omega);
+  w.putArray(c.vortex_particles.volume);
+  w.putArray(c.vortex_particles.birth_time);
   return w.bytes();
 }
 
@@ -205,6 +209,14 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
       r.fail(std::string("a filament is invalid: ") + e.what());
     }
   }
+  VortexParticles& vp = c.vortex_particles;
+  vp.position = r.getArray<Vec3>();
+  vp.omega = r.getArray<Vec3>();
+  vp.volume = r.getArray<double>();
+  vp.birth_time = r.getArray<double>();
+  if (vp.omega.size() != vp.size() || vp.volume.size() != vp.size() ||
+      vp.birth_time.size() != vp.size())
+    r.fail("vortex particle arrays of different lengths");
   if (!r.atEnd()) r.fail("bytes after the last field");
   return c;
 }
@@ -236,6 +248,7 @@ Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double 
   c.channel = s.channel;
   c.next_emission_time = s.next_emission_time;
   c.filaments = s.filaments;
+  c.vortex_particles = s.vortex_particles;
   return c;
 }
 
@@ -306,6 +319,7 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
   state.channel = c.channel;
   state.next_emission_time = c.next_emission_time;
   state.filaments = c.filaments;
+  state.vortex_particles = c.vortex_particles;
   // The boundary grid was built for the initial positions: rebuild it before the first step.
   state.boundary_moved = true;
 }

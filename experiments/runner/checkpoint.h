@@ -47,8 +47,9 @@ struct Checkpoint {
   std::vector<Vec3> boundary_position, boundary_velocity;  // m, m/s
   std::vector<double> boundary_volume, boundary_psi;       // m^3, kg
   std::optional<ChannelFlow> channel;
-  double next_emission_time = 0.0;  // s, the wake variants' emission clock
-  FilamentSet filaments;            // alive filaments (filament variants)
+  double next_emission_time = 0.0;   // s, the wake variants' emission clock
+  FilamentSet filaments;             // alive filaments (filament variants)
+  VortexParticles vortex_particles;  // alive vortex particles (vortex particle variant)
 };
 
 // Captures the simulation's state and the run loop's cadence.

@@ -89,6 +89,14 @@ void writeFilaments(H5::Group& frame, const FilamentSet& set) {
   writeVectorDataset(g, "core_radius", core, H5::PredType::NATIVE_DOUBLE);
 }
 
+// Group "vortex_particles": positions (P, 3) m, vorticity (P, 3) 1/s, volume (P,) m^3.
+void writeVortexParticles(H5::Group& frame, const VortexParticles& vp) {
+  H5::Group g = frame.createGroup("vortex_particles");
+  writeVec3Dataset(g, "positions", vp.position);
+  writeVec3Dataset(g, "vorticity", vp.omega);
+  writeVectorDataset(g, "volume", vp.volume, H5::PredType::NATIVE_DOUBLE);
+}
+
 // A 1-D (or rows x cols) dataset that grows by rows.
 class AppendableTable {
  public:
@@ -144,7 +152,7 @@ const std::vector<std::string>& stepColumns() {
                                                    "dt_cfl",
                                                    "dt_force",
                                                    "separation_points",
-                                                   "filaments_emitted",
+                                                   "elements_emitted",
                                                    "filaments_alive",
                                                    "filament_nodes",
                                                    "vortex_particles",
@@ -171,7 +179,7 @@ std::vector<double> rowValues(const StepRecord& r) {
           r.dt_cfl,
           r.dt_force,
           static_cast<double>(r.wake.separation_points),
-          static_cast<double>(r.wake.filaments_emitted),
+          static_cast<double>(r.wake.elements_emitted),
           static_cast<double>(r.wake.filaments_alive),
           static_cast<double>(r.wake.filament_nodes),
           static_cast<double>(r.wake.vortex_particles),
@@ -408,7 +416,12 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
     writeArrayAttribute(g, "wake_region_min", {region.min.x, region.min.y, region.min.z});
     writeArrayAttribute(g, "wake_region_max", {region.max.x, region.max.y, region.max.z});
   }
+  if (sim.pipeline().has("filament advection") || sim.pipeline().has("vortex particle advection"))
+    writeVectorDataset(g, "separation_points", state.separation_points,
+                       H5::PredType::NATIVE_UINT32);
   if (sim.pipeline().has("filament advection")) writeFilaments(g, state.filaments);
+  if (sim.pipeline().has("vortex particle advection"))
+    writeVortexParticles(g, state.vortex_particles);
   impl_->xdmf.addFrame(name, state.time, fl.size());
   ++impl_->frame_count;
   flush();

@@ -13,15 +13,19 @@
 //                          pressure (N,) Pa, rows sorted by particle id; with moving
 //                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3);
 //                          with obstacles attrs wake_region_min, wake_region_max (3,) m: Cv, the
-//                          same box for every variant; filament variants: group filaments with
+//                          same box for every variant; wake variants: separation_points (P,)
+//                          uint32, the boundary rows with Re_i > Re0 in the frame's step;
+//                          filament variants: group filaments with
 //                          nodes (M, 3) m, segment_enabled (M,) uint8, first (F,), count (F,),
 //                          circulation (F,) m^2/s, core_radius (F,) m (filament f owns nodes
-//                          [first, first + count), a closed polygon)
+//                          [first, first + count), a closed polygon); vortex_particle: group
+//                          vortex_particles with positions (P, 3) m, vorticity (P, 3) 1/s,
+//                          volume (P,) m^3
 //   /steps/<column>        (S,) one row per step: step, time, dt, sph_solver_ms,
 //                          collision_detection_ms, turbulent_wake_synthesis_ms,
 //                          surface_tension_ms, total_ms, output_ms, liquid_count, max_speed,
 //                          max_density_ratio, dt_cfl, dt_force, and the wake diagnostics
-//                          separation_points, filaments_emitted, filaments_alive,
+//                          separation_points, elements_emitted, filaments_alive,
 //                          filament_nodes, vortex_particles, liquid_in_region (in Cv),
 //                          surface_particles, total_circulation (m^2/s), max_induced_speed
 //                          (m/s), 0 for variants without the stage; /steps/stage_ms (S, K)

@@ -96,8 +96,21 @@ double JsonReader::number(const std::string& key, double fallback, Range range) 
   return value;
 }
 
+std::string JsonReader::misspeltAs(const std::string& key) const {
+  // A missing required key is most often a misspelt one: name the unknown key nearest to it.
+  std::string best;
+  std::size_t best_distance = 4;
+  for (auto it = object_.begin(); it != object_.end(); ++it) {
+    if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
+    const std::size_t d = editDistance(it.key(), key);
+    if (d < best_distance) best_distance = d, best = it.key();
+  }
+  return best.empty() ? "" : "; '" + best + "' is not a known key (misspelt?)";
+}
+
 double JsonReader::requiredNumber(const std::string& key, Range range) {
-  if (!object_.contains(key)) fail(key, "is required (a number in " + range.describe() + ")");
+  if (!object_.contains(key))
+    fail(key, "is required (a number in " + range.describe() + ")" + misspeltAs(key));
   return number(key, 0.0, range);
 }
 
@@ -182,7 +195,7 @@ Vec3 JsonReader::vec3(const std::string& key, const Vec3& fallback) {
 }
 
 Vec3 JsonReader::requiredVec3(const std::string& key) {
-  if (!object_.contains(key)) fail(key, "is required (an array of 3 numbers)");
+  if (!object_.contains(key)) fail(key, "is required (an array of 3 numbers)" + misspeltAs(key));
   return vec3(key, {});
 }
 

@@ -57,6 +57,8 @@ class JsonReader {
 
   // Throws SceneError on the first key that was never asked for.
   void rejectUnknownKeys() const;
+  // "; 'k' is not a known key (misspelt?)" for the unknown key here nearest to `key`, or "".
+  std::string misspeltAs(const std::string& key) const;
 
   std::string keyPath(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;

@@ -77,6 +77,10 @@ void readWake(JsonReader r, SceneConfig& s) {
   const double obstacle_spacing = s.obstacles.empty() ? s.sph.spacing : s.obstacles[0].spacing;
   w.section_half_width = r.number("section_half_width", 0.5 * obstacle_spacing, Range::positive());
   w.core_radius = r.number("core_radius", 0.5 * h, Range::positive());
+  w.slab_width = r.number("slab_width", std::max(2.0 * w.section_half_width, 2.0 * w.core_radius),
+                          Range::positive());
+  w.node_spacing = r.number("node_spacing", std::max(w.core_radius, 2.0 * w.section_half_width),
+                            Range::positive());
   w.vertex_offset = r.number("vertex_offset", w.vertex_offset, Range::closed(0.0, h));
   w.circulation = r.choice("circulation", "physical", {"physical", "paper"}) == "paper"
                       ? WakeParameters::Circulation::kPaper
@@ -91,6 +95,7 @@ void readWake(JsonReader r, SceneConfig& s) {
   w.superposition = r.choice("superposition", "replace", {"replace", "accumulate"}) == "accumulate"
                         ? WakeParameters::Superposition::kAccumulate
                         : WakeParameters::Superposition::kReplace;
+  w.evaluation_spacing = r.number("evaluation_spacing", w.evaluation_spacing, Range::nonNegative());
   w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
   r.rejectUnknownKeys();
   if (!(norm(s.flow_velocity) > 0.0))
@@ -284,6 +289,9 @@ SceneConfig loadSceneFile(const std::string& path) {
     doc = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
     throw SceneError(path, "<file>", std::string("is not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range 406: a number beyond double range such as 1e400.
+    throw SceneError(path, "<file>", std::string("is not usable JSON: ") + e.what());
   }
   return parseScene(doc, path);
 }

@@ -1,6 +1,9 @@
 // wake-run: runs one scene with one solver variant and writes HDF5 + XDMF output.
 // Exit codes: 0 completed, 1 stopped by a detected fault, 2 bad input, 130 interrupted.
+#include <H5Cpp.h>
+
 #include <atomic>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -184,6 +187,13 @@ int main(int argc, char** argv) {
     } else {
       wake::SceneConfig scene = wake::loadSceneFile(opt.scene);
       const std::string variant = opt.variant.value_or(scene.default_variant);
+      try {
+        registry.find(variant);
+      } catch (const std::invalid_argument& e) {
+        // Say where the name came from, so the user knows what to fix.
+        if (opt.variant) usageError(std::string("option --variant: ") + e.what());
+        throw wake::SceneError(scene.file, "variant", e.what());
+      }
       sim.emplace(std::move(scene), variant, registry, opt.threads);
     }
   } catch (const wake::SceneError& e) {
@@ -249,6 +259,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";
     return 1;
+  } catch (const H5::Exception& e) {
+    // Not a std::exception: a failed write (disk full, quota). Frames flushed before it stay
+    // readable; the file's status cannot be trusted to update, so say so here.
+    std::cerr << "wake-run: " << out_path << ": writing the output failed in " << e.getFuncName()
+              << ": " << e.getDetailMsg() << " (frames written before this are intact)\n";
+    // Leave without closing the file: closing would write the superblock's new end-of-file past
+    // what the failed writes stored, and HDF5 then refuses the whole file as truncated. As of
+    // its last flush (after the last frame) the file is consistent, so stop here.
+    std::cerr.flush();
+    std::_Exit(1);
   }
   return 0;
 }

@@ -21,6 +21,7 @@
 #include "core/sph_parameters.h"
 #include "core/surface_tension_parameters.h"
 #include "core/vec3.h"
+#include "core/vortex_particles.h"
 #include "core/wake_parameters.h"
 
 namespace wake {
@@ -82,11 +83,13 @@ struct SimulationState {
   std::vector<MovingBody> moving_bodies;  // empty: every boundary particle is static
   std::optional<ChannelFlow> channel;     // open-channel inflow/outflow, if the scene has one
 
-  // Wake synthesis (filament variants). Cv is recomputed from the obstacles every step.
+  // Wake synthesis (filament and vortex particle variants). Cv is recomputed every step.
   FilamentSet filaments;             // alive filaments, nodes in m
+  VortexParticles vortex_particles;  // alive vortex particles (vortex particle variant)
   double next_emission_time = 0.0;   // s, time of the next emission event (k / f)
   Domain wake_region;                // Cv of the current step (m); empty box without obstacles
   WakeDiagnostics wake_diagnostics;  // what the wake stages did in the last step
+  std::vector<std::uint32_t> separation_points;  // boundary slots with Re_i > Re0, last step
 
   int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps
   double time = 0.0;         // s

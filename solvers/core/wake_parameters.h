@@ -28,6 +28,21 @@ struct WakeParameters {
   // m: filament vertices are placed this far off the wall along the boundary particles' outward
   // normals (0: on the section particles themselves, Fig. 3 literally). Scene default: 0.
   double vertex_offset = 0.0;
+  // m: width of the alpha-slabs an emission event bins the separation points into (at most one
+  // filament per slab). Scene default: max(2 d0, 2 delta). 2 d0 is the paper's literal reading;
+  // with d0 = half the boundary spacing, the 4.8 m paper bunny then emits 75 filaments per
+  // event, loops 0.125 m apart whose 0.25 m cores overlap, and wake synthesis cost 11x the SPH
+  // step after 2.5 s. Slabs of one core diameter keep neighbouring loops distinct.
+  double slab_width = 0.0;
+  // The slab width in use: slab_width, or 2 d0 when it is 0 (a state built without the loader).
+  double slabWidth() const { return slab_width > 0.0 ? slab_width : 2.0 * section_half_width; }
+  // m: a sampled section keeps a node only where the polygon has moved this far since the last
+  // kept node (greedy, segments <= node_spacing unless two neighbours are farther apart), and
+  // advected filaments are refined back to it as they stretch. Scene default: max(delta, 2 d0):
+  // delta is the longest segment the midpoint rule resolves (validation/vortex_ring), 2 d0 the
+  // section's own particle spacing, below which thinning and refining would only add nodes
+  // (with delta = 1e-9 m, refining to delta would split every segment a hundred million times).
+  double node_spacing = 0.0;
   // delta, m: core radius of filaments and vortex particles (Rosenhead-Moore / blob kernel).
   // Scene default: h / 2.
   double core_radius = 0.0;
@@ -64,6 +79,11 @@ struct WakeParameters {
   enum class Superposition { kReplace, kAccumulate };
   Superposition superposition = Superposition::kReplace;
 
+  // Where u' is evaluated: 0 = at every liquid particle in Cv (direct); > 0 = on a lattice of
+  // this spacing (m) over the liquid in Cv, interpolated trilinearly
+  // (wake/grid_interpolated_field.h).
+  double evaluation_spacing = 0.0;
+
   // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
   // the artificial dissipation term, s.
   double vortex_half_life = 1.0;
@@ -77,7 +97,7 @@ struct WakeParameters {
 // variants without the stage.
 struct WakeDiagnostics {
   std::uint64_t separation_points = 0;  // obstacle particles with Re_i > Re0 this step
-  std::uint64_t filaments_emitted = 0;  // filaments born this step
+  std::uint64_t elements_emitted = 0;   // filaments or vortex particles born this step
   std::uint64_t filaments_alive = 0;    // after this step's removals
   std::uint64_t filament_nodes = 0;     // nodes of the alive filaments
   std::uint64_t vortex_particles = 0;   // alive vortex particles

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "bindings.h"
-#include "vortex/biot_savart.h"
 #include "core/filament_set.h"
+#include "vortex/biot_savart.h"
 
 namespace py = pybind11;
 

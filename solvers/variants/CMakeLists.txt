@@ -3,7 +3,7 @@ add_library(wake_variants STATIC
   wcsph_stages.cpp
   default_registry.cpp
   surface_tension_pipeline.cpp
-  filament_pipeline.cpp
+  wake_pipelines.cpp
 )
 target_link_libraries(wake_variants PUBLIC wake_sph wake_surface wake_synthesis)
 wake_set_warnings(wake_variants)

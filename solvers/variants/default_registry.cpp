@@ -1,6 +1,6 @@
-#include "variants/filament_pipeline.h"
 #include "variants/surface_tension_pipeline.h"
 #include "variants/variant_registry.h"
+#include "variants/wake_pipelines.h"
 #include "variants/wcsph_stages.h"
 
 namespace wake {
@@ -12,6 +12,10 @@ VariantRegistry makeDefaultRegistry() {
   r.add({"wcsph_st",
          "WCSPH + CSF surface tension, the surface tension stage of the filament_st variant",
          makeWcsphSurfaceTensionPipeline});
+  r.add({"vortex_particle",
+         "WCSPH + vortex particles (Shao et al. 2013, RECONSTRUCTED: its formulas were not "
+         "available; assumptions in solvers/wake/vortex_particle_stages.h)",
+         makeVortexParticlePipeline});
   r.add({"filament",
          "WCSPH + vortex filament wake synthesis (Liao et al.), the paper's variant without "
          "surface tension",

@@ -5,7 +5,7 @@ add_library(wake_vortex STATIC
   vortex_ring.cpp
   self_induction.cpp
   separation_detection.cpp
-  vortex_particles.cpp
+  vortex_particle_dynamics.cpp
   velocity_gradient.cpp
 )
 target_include_directories(wake_vortex PUBLIC ${CMAKE_SOURCE_DIR}/solvers)

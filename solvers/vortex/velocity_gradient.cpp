@@ -13,7 +13,11 @@ namespace {
 constexpr std::size_t kMinPointsForThreads = 2048;
 
 Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
-                const FluidParticles& fluid, const CubicSplineKernel& kernel) {
+                const FluidParticles& fluid, const CubicSplineKernel& kernel,
+                std::span<const Vec3> subtract) {
+  auto velocity = [&](std::uint32_t j) {
+    return subtract.empty() ? fluid.velocity[j] : fluid.velocity[j] - subtract[j];
+  };
   const double h = kernel.supportRadius();
   // Pass 1: Shepard means of velocity and position over the particles strictly inside the support
   // (a grid radius larger than h may list particles where W = 0; they do not count).
@@ -25,7 +29,7 @@ Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
     if (r >= h) continue;
     const double vw = fluid.mass[j] / fluid.density[j] * kernel.value(r);
     weight += vw;
-    u_bar += vw * fluid.velocity[j];
+    u_bar += vw * velocity(j);
     x_bar += vw * fluid.position[j];
     ++count;
   }
@@ -40,7 +44,7 @@ Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
     const double r = norm(xij);
     if (r >= h) continue;
     const Vec3 vgrad = (fluid.mass[j] / fluid.density[j]) * kernel.gradient(xij, r);
-    a += outer(fluid.velocity[j] - u_bar, vgrad);
+    a += outer(velocity(j) - u_bar, vgrad);
     l += outer(fluid.position[j] - x_bar, vgrad);
   }
   const double det = determinant(l);
@@ -54,7 +58,10 @@ Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
 
 void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
-                         std::span<Mat3> out) {
+                         std::span<Mat3> out, std::span<const Vec3> subtract) {
+  if (!subtract.empty() && subtract.size() != fluid.size()) {
+    throw std::invalid_argument("sphVelocityGradient: subtract must have one entry per particle");
+  }
   if (out.size() != points.size()) {
     throw std::invalid_argument("sphVelocityGradient: points and out differ in size");
   }
@@ -70,7 +77,7 @@ void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& flu
 #pragma omp parallel for schedule(static) if (points.size() >= kMinPointsForThreads)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    out[i] = gradientAt(points[i], lists.of(i), fluid, kernel);
+    out[i] = gradientAt(points[i], lists.of(i), fluid, kernel, subtract);
   }
 }
 

@@ -39,8 +39,11 @@ inline constexpr double kMaxGradientConditionNumber = 1e4;
 // out[k](a, b) = d u_a / d x_b at points[k]; overwritten. Deterministic for any thread count.
 // Throws std::invalid_argument if out.size() != points.size(), the grid was built over a
 // different number of points than fluid.size(), or the grid radius is smaller than h.
+// subtract: empty, or one velocity per liquid particle (m/s) taken off fluid.velocity first; the
+// vortex particle stage passes fluid.induced_velocity so that vortex particles are not stretched
+// by their own induced field (that feedback blew the paper-size bunny up within 1.3 s).
 void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
-                         std::span<Mat3> out);
+                         std::span<Mat3> out, std::span<const Vec3> subtract = {});
 
 }  // namespace wake

@@ -80,9 +80,11 @@ bool sampleFilament(const SimulationState& state, const SeparationResult& separa
 
   const Vec3 xs = b.position[s];
   const std::vector<std::size_t> order = orderPolygon(below, e, w.ordering, nearestNode(below, xs));
-  std::vector<Vec3> nodes;
-  nodes.reserve(order.size());
-  for (const std::size_t k : order) nodes.push_back(below[k]);
+  std::vector<Vec3> ordered;
+  ordered.reserve(order.size());
+  for (const std::size_t k : order) ordered.push_back(below[k]);
+  std::vector<Vec3> nodes = decimatePolygon(ordered, nearestNode(ordered, xs), w.node_spacing);
+  if (nodes.size() < 3) return false;
 
   ShedVortex vortex = shedVortexAt(state, separation, s, scratch);
   if (w.circulation == WakeParameters::Circulation::kPhysical)
@@ -99,7 +101,7 @@ std::size_t emitFilaments(const SimulationState& state, const SeparationResult& 
   const WakeParameters& w = state.wake;
   const Vec3 e = w.flow_velocity / norm(w.flow_velocity);
   const std::vector<std::uint32_t> chosen =
-      pickOnePerSlab(separation, state.boundary, e, 2.0 * w.section_half_width);
+      pickOnePerSlab(separation, state.boundary, e, w.slabWidth());
   // One shear layer sheds U_e^2 / (2 f) per period however many slabs it crosses: the slabs of
   // one obstacle share it (else a cylinder spanning 8 slabs would shed 8 times its vorticity).
   std::map<std::uint16_t, std::size_t> per_body;

@@ -34,13 +34,23 @@ double sectionSurfaceHeight(std::span<const Vec3> section, const FluidParticles&
 // A permutation of 0..points.size()-1 visiting `points` (m) once each around a closed polygon
 // in the plane with normal e (unit):
 //  kAngle: ascending angle around the points' centroid, projected onto the plane (ties by index);
-//  kChain: from points[start], always on to the nearest unvisited point (ties by index).
+//  kChain: nearest-neighbour chaining (always on to the nearest unvisited point, ties by
+//    index) from points[start], then once more from the point after that chain's longest jump,
+//    an end of the arc when the section is cut open by the free surface, so that the arc is
+//    walked from one end to the other. The result need not begin at `start`.
 std::vector<std::size_t> orderPolygon(std::span<const Vec3> points, const Vec3& e,
                                       WakeParameters::Ordering ordering, std::size_t start);
 
 // Reverses `nodes` (a closed polygon) in place when its tangent at node k, p_k+1 - p_k-1, points
 // against `direction`; returns true if it did. Needs >= 3 nodes.
 bool orientPolygon(std::vector<Vec3>& nodes, std::size_t k, const Vec3& direction);
+
+// The closed polygon `nodes` thinned greedily: starting at node `start` (kept), walk along the
+// polygon and keep the farthest next node still within `spacing` (m) of the last kept one (or
+// the very next node if it is farther). Every kept node is one of `nodes`, in the same cyclic
+// order, starting with nodes[start]; segments are <= spacing except where two neighbours of the
+// input are farther apart. Returns nodes unchanged when fewer than 4.
+std::vector<Vec3> decimatePolygon(std::span<const Vec3> nodes, std::size_t start, double spacing);
 
 // Index of the node nearest to x (the first of equals). nodes must not be empty.
 std::size_t nearestNode(std::span<const Vec3> nodes, const Vec3& x);

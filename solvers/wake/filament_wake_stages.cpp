@@ -5,9 +5,11 @@
 #include "core/simulation_state.h"
 #include "vortex/biot_savart.h"
 #include "wake/filament_emission.h"
+#include "wake/grid_interpolated_field.h"
 #include "wake/induced_velocity_superposition.h"
 #include "wake/liquid_velocity_sampling.h"
 #include "wake/wake_region.h"
+#include "wake/wake_step.h"
 
 namespace wake {
 
@@ -51,23 +53,16 @@ void countFilaments(SimulationState& s) {
 void synthesise(SimulationState& s, FilamentWakeWork& work) {
   const WakeParameters& w = s.wake;
   WakeDiagnostics& d = s.wake_diagnostics;
-  removeInducedVelocity(s.fluid, w.superposition);
-  s.wake_region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
-  detectSeparation(s, w.critical_reynolds, *work.separation);
-  d.separation_points = work.separation->points.size();
-  d.filaments_emitted = 0;
-  // Emission events at t = k / f; the first step starting at or after an event emits once.
-  if (s.time + 1e-9 / w.emission_frequency >= s.next_emission_time) {
-    d.filaments_emitted = emitFilaments(s, *work.separation, s.filaments, work.scratch);
-    s.next_emission_time =
-        (std::floor(s.time * w.emission_frequency + 1e-9) + 1.0) / w.emission_frequency;
-  }
+  if (beginWakeStep(s, *work.separation))
+    d.elements_emitted = emitFilaments(s, *work.separation, s.filaments, work.scratch);
   InducedVelocityField field;
   if (s.filaments.filamentCount() > 0)
     field = [&s, options = biotSavartOptions(w)](std::span<const Vec3> points,
                                                  std::span<Vec3> out) {
       inducedVelocity(s.filaments, points, out, options);
     };
+  if (field && s.wake.evaluation_spacing > 0.0)
+    field = gridInterpolated(std::move(field), s.wake.evaluation_spacing);
   const SuperpositionResult r =
       addInducedVelocity(s.fluid, s.wake_region, field, work.superposition);
   d.liquid_in_region = r.liquid_in_region;
@@ -85,7 +80,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   work.node_velocity.resize(nodes.size());
   work.wet.resize(nodes.size());
   sampleLiquidVelocity(nodes, s.fluid, s.fluid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
-                       work.scratch);
+                       work.scratch, s.fluid.induced_velocity);
   if (s.wake.self_induction) {
     work.self_velocity.resize(nodes.size());
     inducedVelocity(fs, nodes, work.self_velocity, biotSavartOptions(s.wake));
@@ -116,7 +111,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   }
   fs.removeIf(work.remove);
   removeFilamentsOutside(fs, s.wake_region);
-  fs.refine(s.wake.core_radius);
+  if (s.wake.node_spacing > 0.0) fs.refine(s.wake.node_spacing);
   countFilaments(s);
 }
 

@@ -7,9 +7,11 @@ namespace wake {
 void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
                           const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
                           double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
-                          NeighbourLists& scratch) {
+                          NeighbourLists& scratch, std::span<const Vec3> subtract) {
   if (velocities.size() != points.size() || wet.size() != points.size())
     throw std::invalid_argument("sampleLiquidVelocity: one velocity and flag per point");
+  if (!subtract.empty() && subtract.size() != fluid.size())
+    throw std::invalid_argument("sampleLiquidVelocity: subtract needs one entry per particle");
   fluid_grid.query(points, scratch);
   const auto m = static_cast<std::ptrdiff_t>(points.size());
 #pragma omp parallel for schedule(static) if (m > 4096)
@@ -20,7 +22,8 @@ void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fl
       const double w =
           fluid.mass[j] / fluid.density[j] * kernel.value(norm(points[k] - fluid.position[j]));
       weight += w;
-      sum += (fluid.velocity[j] + fluid.acceleration[j] * dt) * w;
+      const Vec3 v = subtract.empty() ? fluid.velocity[j] : fluid.velocity[j] - subtract[j];
+      sum += (v + fluid.acceleration[j] * dt) * w;
     }
     wet[k] = weight > 0.0 ? 1 : 0;
     velocities[k] = weight > 0.0 ? sum / weight : Vec3{};

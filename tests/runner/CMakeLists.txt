@@ -11,7 +11,8 @@ wake_add_gtest(scene_physics_tests
 target_compile_definitions(scene_physics_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
 # WCSPH at its extremes: each case runs stably or stops with a named fault (README, Robustness).
-wake_add_gtest(extremes_tests SOURCES extremes_test.cpp LIBS wake_runner LABELS extremes)
+wake_add_gtest(extremes_tests SOURCES extremes_test.cpp wake_extremes_test.cpp LIBS wake_runner
+  LABELS extremes)
 target_compile_definitions(extremes_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 
 # Every scene file x every variant, a few steps each.

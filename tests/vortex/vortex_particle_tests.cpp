@@ -19,7 +19,7 @@
 #include "core/neighbour_search.h"
 #include "vortex/mat3.h"
 #include "vortex/velocity_gradient.h"
-#include "vortex/vortex_particles.h"
+#include "vortex/vortex_particle_dynamics.h"
 
 namespace wake {
 namespace {

@@ -1,4 +1,4 @@
-#include "vortex/vortex_particles.h"
+#include "vortex/vortex_particle_dynamics.h"
 
 #include <omp.h>
 
@@ -10,14 +10,6 @@
 
 namespace wake {
 namespace {
-
-template <class T>
-void compactField(std::vector<T>& field, std::span<const std::uint8_t> remove) {
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < field.size(); ++i)
-    if (!remove[i]) field[out++] = field[i];
-  field.resize(out);
-}
 
 // Points are processed in tiles copied to structure-of-arrays form with the point loop innermost,
 // so each particle's constants are broadcast once and the loop vectorises (as in biot_savart.cpp).
@@ -77,26 +69,6 @@ bool isFinite(const Mat3& m) {
 }
 
 }  // namespace
-
-void VortexParticles::add(const Vec3& x, const Vec3& omega_p, double V, double t) {
-  if (!(V > 0.0) || !std::isfinite(V) || !std::isfinite(t) || !isFinite(x) || !isFinite(omega_p)) {
-    throw std::invalid_argument("VortexParticles::add: needs V > 0 and finite values");
-  }
-  position.push_back(x);
-  omega.push_back(omega_p);
-  volume.push_back(V);
-  birth_time.push_back(t);
-}
-
-void VortexParticles::removeIf(std::span<const std::uint8_t> remove) {
-  if (remove.size() != size()) {
-    throw std::invalid_argument("VortexParticles::removeIf: flag count differs from size()");
-  }
-  compactField(position, remove);
-  compactField(omega, remove);
-  compactField(volume, remove);
-  compactField(birth_time, remove);
-}
 
 void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
                          double delta, std::span<Vec3> out, int threads) {

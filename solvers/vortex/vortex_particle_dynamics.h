@@ -1,6 +1,5 @@
-// Vortex particles of the vortex particle baseline (Shao et al. 2013, reconstructed, METHOD.md
-// section 9): liquid particles shed from an obstacle become vortex particles carrying a vorticity
-// omega_p and a volume V_p. Their vorticity evolves by vortex stretching and an artificial decay,
+// Dynamics of the vortex particle baseline (Shao et al. 2013, reconstructed, METHOD.md section
+// 9) over core/vortex_particles.h: vorticity evolves by vortex stretching and an artificial decay,
 // and they induce a fluctuating velocity on the liquid through a regularised Biot-Savart sum.
 //
 // Structure of arrays: one contiguous array per field, index p is one particle; vector fields are
@@ -12,25 +11,10 @@
 #include <vector>
 
 #include "core/vec3.h"
+#include "core/vortex_particles.h"
 #include "vortex/mat3.h"
 
 namespace wake {
-
-struct VortexParticles {
-  std::vector<Vec3> position;      // m
-  std::vector<Vec3> omega;         // vorticity, 1/s
-  std::vector<double> volume;      // V_p, m^3 (> 0)
-  std::vector<double> birth_time;  // simulation time of emission, s
-
-  std::size_t size() const { return position.size(); }
-
-  // Appends one particle. Throws std::invalid_argument unless V > 0 and every value is finite.
-  void add(const Vec3& x, const Vec3& omega_p, double V, double t);
-
-  // Removes the particles whose flag is set (remove.size() == size()), keeping the others'
-  // relative order. Throws std::invalid_argument on a size mismatch.
-  void removeIf(std::span<const std::uint8_t> remove);
-};
 
 // The fluctuating velocity of the vortex particle method (METHOD.md section 9), the Biot-Savart
 // law regularised by a blob of core radius delta:

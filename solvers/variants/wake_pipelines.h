@@ -1,4 +1,4 @@
-// The paper's two variants (section 4): WCSPH + vortex filament wake synthesis ("filament", the
+// The paper's wake variants (section 4): WCSPH + vortex filament wake synthesis ("filament", the
 // paper's "without surface tension"), and the same with CSF surface tension ("filament_st", the
 // paper's full method). Stage order per step:
 //   SPH forces | [surface tension] | wake synthesis | [channel buffers] time step |
@@ -12,5 +12,8 @@ struct SimulationState;
 
 Pipeline makeFilamentPipeline(SimulationState& state);
 Pipeline makeFilamentSurfaceTensionPipeline(SimulationState& state);
+// The vortex particle baseline (Shao et al. 2013, reconstructed; wake/vortex_particle_stages.h),
+// in the same slots as the filament stages.
+Pipeline makeVortexParticlePipeline(SimulationState& state);
 
 }  // namespace wake

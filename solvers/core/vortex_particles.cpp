@@ -1,0 +1,39 @@
+#include "core/vortex_particles.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wake {
+namespace {
+
+template <class T>
+void compactField(std::vector<T>& field, std::span<const std::uint8_t> remove) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < field.size(); ++i)
+    if (!remove[i]) field[out++] = field[i];
+  field.resize(out);
+}
+
+}  // namespace
+
+void VortexParticles::add(const Vec3& x, const Vec3& omega_p, double V, double t) {
+  if (!(V > 0.0) || !std::isfinite(V) || !std::isfinite(t) || !isFinite(x) || !isFinite(omega_p)) {
+    throw std::invalid_argument("VortexParticles::add: needs V > 0 and finite values");
+  }
+  position.push_back(x);
+  omega.push_back(omega_p);
+  volume.push_back(V);
+  birth_time.push_back(t);
+}
+
+void VortexParticles::removeIf(std::span<const std::uint8_t> remove) {
+  if (remove.size() != size()) {
+    throw std::invalid_argument("VortexParticles::removeIf: flag count differs from size()");
+  }
+  compactField(position, remove);
+  compactField(omega, remove);
+  compactField(volume, remove);
+  compactField(birth_time, remove);
+}
+
+}  // namespace wake

@@ -1,0 +1,150 @@
+#include "wake/vortex_particle_stages.h"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "vortex/velocity_gradient.h"
+#include "vortex/vortex_particle_dynamics.h"
+#include "wake/filament_emission.h"
+#include "wake/grid_interpolated_field.h"
+#include "wake/induced_velocity_superposition.h"
+#include "wake/liquid_velocity_sampling.h"
+#include "wake/shed_circulation.h"
+#include "wake/wake_step.h"
+
+namespace wake {
+
+struct VortexParticleWork {
+  std::shared_ptr<SeparationResult> separation = std::make_shared<SeparationResult>();
+  NeighbourLists scratch;
+  SuperpositionWork superposition;
+  std::vector<Vec3> velocity;
+  std::vector<std::uint8_t> wet, remove;
+  std::vector<Mat3> gradient;
+};
+
+std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& separation,
+                                NeighbourLists& scratch) {
+  const WakeParameters& w = s.wake;
+  if (separation.points.empty()) return 0;
+  const Vec3 e = w.flow_velocity / norm(w.flow_velocity);
+  const double slab = w.slabWidth();
+  // Slabs each obstacle's separation points span (the filament variants emit one per slab).
+  std::map<std::uint16_t, std::size_t> slabs;
+  for (const std::uint32_t p : pickOnePerSlab(separation, s.boundary, e, slab))
+    ++slabs[s.boundary.body[p]];
+
+  std::vector<Vec3> points;
+  for (const std::uint32_t p : separation.points) points.push_back(s.boundary.position[p]);
+  s.fluid_grid.query(points, scratch);
+  // Liquid particle -> its vortex particle of this event: a particle nearest to several
+  // separation points is shed once and carries the strength of all of them.
+  std::map<std::uint32_t, std::size_t> shed;
+  std::size_t added = 0;
+  for (std::size_t q = 0; q < separation.points.size(); ++q) {
+    const std::uint32_t b = separation.points[q];
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t j = 0;
+    for (const std::uint32_t k : scratch.of(q))
+      if (squaredNorm(s.fluid.position[k] - points[q]) < best) {
+        best = squaredNorm(s.fluid.position[k] - points[q]);
+        j = k;
+      }
+    if (scratch.of(q).empty()) continue;
+    const double volume = s.fluid.mass[j] / s.fluid.density[j];
+    Vec3 omega{};
+    if (w.circulation == WakeParameters::Circulation::kPhysical) {
+      const ShedVortex v = physicalShedVortex(
+          s.boundary.normal[b], separation.mean_relative_velocity[b], w.emission_frequency);
+      // The length of shear layer the point stands for: its share (2 d0)^2 of the obstacle's
+      // surface divided by the slab width (area / thickness = length along the section), and
+      // the 1/n_slabs share that the filaments of one event split Gamma by.
+      const double d = 2.0 * w.section_half_width;
+      const double length = d * d / (slab * static_cast<double>(slabs[s.boundary.body[b]]));
+      omega = v.vorticity * (v.circulation * length / volume);
+    } else {
+      const double d = std::sqrt(best);
+      const double wv = s.kernel.value(d);
+      if (!(wv > 0.0)) continue;
+      omega = paperShedVortex(separation.reynolds[b], s.boundary.normal[b],
+                              s.fluid.velocity[j] - s.boundary.velocity[b], d, wv,
+                              s.boundary.volume[b], w.core_radius, 1.0)
+                  .vorticity *
+              w.paper_scale;
+    }
+    if (!(norm(omega) > 0.0) || !isFinite(omega)) continue;
+    const auto [it, fresh] = shed.emplace(j, s.vortex_particles.size());
+    if (fresh) {
+      s.vortex_particles.add(s.fluid.position[j], omega, volume, s.time);
+      ++added;
+    } else {
+      s.vortex_particles.omega[it->second] += omega;
+    }
+  }
+  return added;
+}
+
+namespace {
+
+void countParticles(SimulationState& s) {
+  s.wake_diagnostics.vortex_particles = s.vortex_particles.size();
+}
+
+void synthesise(SimulationState& s, VortexParticleWork& work) {
+  WakeDiagnostics& d = s.wake_diagnostics;
+  if (beginWakeStep(s, *work.separation))
+    d.elements_emitted = shedVortexParticles(s, *work.separation, work.scratch);
+  InducedVelocityField field;
+  if (s.vortex_particles.size() > 0)
+    field = [&s](std::span<const Vec3> points, std::span<Vec3> out) {
+      blobInducedVelocity(s.vortex_particles, points, s.wake.core_radius, out);
+    };
+  if (field && s.wake.evaluation_spacing > 0.0)
+    field = gridInterpolated(std::move(field), s.wake.evaluation_spacing);
+  const SuperpositionResult r =
+      addInducedVelocity(s.fluid, s.wake_region, field, work.superposition);
+  d.liquid_in_region = r.liquid_in_region;
+  d.max_induced_speed = r.max_induced_speed;
+  countParticles(s);
+}
+
+void advect(SimulationState& s, VortexParticleWork& work) {
+  VortexParticles& vp = s.vortex_particles;
+  if (vp.size() == 0) {
+    countParticles(s);
+    return;
+  }
+  const std::size_t n = vp.size();
+  work.velocity.resize(n);
+  work.wet.resize(n);
+  work.gradient.resize(n);
+  sampleLiquidVelocity(vp.position, s.fluid, s.fluid_grid, s.kernel, s.dt, work.velocity, work.wet,
+                       work.scratch, s.fluid.induced_velocity);
+  sphVelocityGradient(vp.position, s.fluid, s.fluid_grid, s.kernel, work.gradient,
+                      s.fluid.induced_velocity);
+  stretchVorticity(vp, work.gradient, s.dt);
+  dissipateVorticity(vp, s.wake.vortex_half_life, s.dt);
+  work.remove.assign(n, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    vp.position[p] += work.velocity[p] * s.dt;
+    work.remove[p] = (!work.wet[p] || !s.wake_region.contains(vp.position[p])) ? 1 : 0;
+  }
+  vp.removeIf(work.remove);
+  countParticles(s);
+}
+
+}  // namespace
+
+VortexParticleStages makeVortexParticleStages() {
+  auto work = std::make_shared<VortexParticleWork>();
+  VortexParticleStages out;
+  out.separation = work->separation;
+  out.synthesis = {"vortex particle synthesis", TimingColumn::kTurbulentWakeSynthesis,
+                   [work](SimulationState& s) { synthesise(s, *work); }};
+  out.advection = {"vortex particle advection", TimingColumn::kTurbulentWakeSynthesis,
+                   [work](SimulationState& s) { advect(s, *work); }};
+  return out;
+}
+
+}  // namespace wake

@@ -1,0 +1,26 @@
+#include "wake/wake_step.h"
+
+#include <cmath>
+
+#include "wake/induced_velocity_superposition.h"
+#include "wake/wake_region.h"
+
+namespace wake {
+
+bool beginWakeStep(SimulationState& s, SeparationResult& separation) {
+  const WakeParameters& w = s.wake;
+  removeInducedVelocity(s.fluid, w.superposition);
+  s.wake_region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
+  detectSeparation(s, w.critical_reynolds, separation);
+  s.wake_diagnostics.separation_points = separation.points.size();
+  s.separation_points = separation.points;
+  s.wake_diagnostics.elements_emitted = 0;
+  const double f = w.emission_frequency;
+  // A state not made by the scene builder starts its clock at 0; the first event is at 1/f.
+  if (s.next_emission_time <= 0.0) s.next_emission_time = 1.0 / f;
+  if (s.time + 1e-9 / f < s.next_emission_time) return false;
+  s.next_emission_time = (std::floor(s.time * f + 1e-9) + 1.0) / f;
+  return true;
+}
+
+}  // namespace wake

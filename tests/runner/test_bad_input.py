@@ -1,0 +1,453 @@
+"""Bad input, faults and extremes: what wake-run says, and what it leaves behind.
+
+Each test writes one scene (a copy of a scene in experiments/scenes/ with one thing changed) or
+one damaged file into tmp_path, runs the built wake-run for a few steps with --quiet, and checks:
+
+  bad input  -> exit code 2; stderr names the file, the key (dotted path) and what is allowed
+                (the range, the alternatives, the closest known key); no output file is written,
+                an existing one is left byte for byte as it was;
+  fault      -> exit code 1; stderr and the HDF5 attribute `message` name the step, the particle
+                and the limit; status "fault"; every frame written before it is readable, finite
+                and within the limit.
+
+An unchanged scene runs (exit code 0) in `test_unchanged_scene_runs`, so each failure below is the
+change's doing. SIGTERM mid-run (exit code 130, status "interrupted", every frame readable) is
+covered by tests/runner/wake_run_signals_test.py (CTest `wake_run_sigterm`), a flipped bit in a
+checkpoint by its `bad-resume` case; they are not repeated here.
+
+Four cases this file found (a misspelt required key not named, a number beyond double range,
+the scene's "variant" key not named, a failed HDF5 write aborting) are fixed and tested here.
+
+wake-run: env WAKE_RUN, else $WAKE_BUILD_DIR/experiments/runner/wake-run, else build/ of this
+repository; a missing binary skips the file unless WAKE_REQUIRE_MODULE=1.
+"""
+import copy
+import hashlib
+import json
+import os
+import re
+import resource
+import signal
+import subprocess
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+SCENES = REPO / "experiments" / "scenes"
+
+
+def _wake_run():
+    if os.environ.get("WAKE_RUN"):
+        return Path(os.environ["WAKE_RUN"])
+    build = Path(os.environ["WAKE_BUILD_DIR"]) if os.environ.get("WAKE_BUILD_DIR") else REPO / "build"
+    return build / "experiments" / "runner" / "wake-run"
+
+
+WAKE_RUN = _wake_run()
+if not (WAKE_RUN.is_file() and os.access(WAKE_RUN, os.X_OK)):
+    if os.environ.get("WAKE_REQUIRE_MODULE") == "1":
+        raise RuntimeError(f"wake-run not found at {WAKE_RUN} (WAKE_REQUIRE_MODULE=1)")
+    pytestmark = pytest.mark.skip(reason=f"wake-run not built: no executable {WAKE_RUN} "
+                                         "(set WAKE_RUN or WAKE_BUILD_DIR)")
+
+
+def scene(name):
+    return json.loads((SCENES / f"{name}.json").read_text())
+
+
+def run(args, timeout=120, **kw):
+    r = subprocess.run([str(WAKE_RUN), *map(str, args)], capture_output=True, text=True,
+                       timeout=timeout, **kw)
+    assert "terminate called" not in r.stderr, r.stderr
+    return r
+
+
+def run_scene(tmp_path, doc, *extra, steps=2, threads=1, name="scene"):
+    """Writes doc (a dict, or raw text) to tmp_path/NAME.json and runs it; returns (result, paths)."""
+    path = tmp_path / f"{name}.json"
+    path.write_text(doc if isinstance(doc, str) else json.dumps(doc, indent=1))
+    out = tmp_path / f"{name}.h5"
+    r = run([path, "--steps", steps, "--quiet", "--threads", threads, "--out", out, *extra])
+    return r, path, out
+
+
+def sha256(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def assert_bad_input(r, path, out, *fragments):
+    """Exit code 2, one 'wake-run: FILE: ...' line holding every fragment, nothing written."""
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {path}: "), r.stderr
+    for f in fragments:
+        assert f in r.stderr, f"{f!r} not in: {r.stderr}"
+    assert not Path(out).exists(), "an output file was written for bad input"
+    assert not Path(out).with_suffix(".xmf").exists()
+
+
+def assert_frames_good(f, max_speed=None):
+    """Every frame: rows sorted by id, finite fields of matching shape, steps increasing; returns
+    the frames' steps."""
+    names = sorted(f["frames"])
+    steps = []
+    n0 = None
+    for k in names:
+        g = f["frames"][k]
+        ids = g["id"][...]
+        n = len(ids)
+        n0 = n if n0 is None else n0
+        assert n == n0 > 0, (k, n, n0)
+        assert np.all(np.diff(ids.astype(np.int64)) > 0), k
+        for d in ("positions", "velocities"):
+            assert g[d].shape == (n, 3), (k, d, g[d].shape)
+            assert np.all(np.isfinite(g[d][...])), (k, d)
+        for d in ("density", "pressure"):
+            assert g[d].shape == (n,), (k, d, g[d].shape)
+            assert np.all(np.isfinite(g[d][...])), (k, d)
+        if max_speed is not None:
+            speed = np.linalg.norm(g["velocities"][...], axis=1)
+            assert speed.max() <= max_speed, (k, speed.max(), max_speed)
+        steps.append(int(g.attrs["step"]))
+    assert steps == sorted(set(steps)), steps
+    return steps
+
+
+# --- the control: the scenes the cases start from run as they are ------------------------------
+
+@pytest.mark.parametrize("name", ["dam_break_quick", "cylinder_static_quick",
+                                  "cylinder_moving_quick"])
+def test_unchanged_scene_runs(tmp_path, name):
+    r, _, out = run_scene(tmp_path, scene(name), steps=1, threads=2)
+    assert r.returncode == 0, r.stderr
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "completed"
+
+
+# --- bad scene values: exit 2, file + dotted key + allowed range / alternatives ------------------
+
+def _set(doc, dotted, value):
+    *parents, last = dotted.split(".")
+    for p in parents:
+        doc = doc[int(p)] if p.isdigit() else doc.setdefault(p, {})
+    doc[int(last) if last.isdigit() else last] = value
+
+
+# (id, base scene, dotted key to set, value, fragments stderr must hold)
+BAD_VALUES = [
+    ("misspelt-optional-key", "dam_break_quick", "fluid.viscosity_alpa", 0.05,
+     ["key 'fluid.viscosity_alpa': is not a known key", "(did you mean 'viscosity_alpha'?)",
+      "known keys here: rest_density, gravity"]),
+    ("misspelt-top-level-key", "cylinder_static_quick", "obstacle", [],
+     ["key 'obstacle': is not a known key", "(did you mean 'obstacles'?)"]),
+    ("string-for-number", "dam_break_quick", "fluid.speed_of_sound", "35",
+     ["key 'fluid.speed_of_sound': must be a number in (0, inf), got string"]),
+    ("two-component-vector", "dam_break_quick", "fluid.gravity", [0, 0],
+     ["key 'fluid.gravity': must be an array of 3 numbers, got [0,0]"]),
+    ("h-zero", "dam_break_quick", "discretisation.support_radius", 0.0,
+     ["key 'discretisation.support_radius': must be in (0, inf), got 0"]),
+    ("h-negative", "dam_break_quick", "discretisation.support_radius", -0.05,
+     ["key 'discretisation.support_radius': must be in (0, inf), got -0.05"]),
+    ("spacing-equal-h", "dam_break_quick", "discretisation.spacing", 0.05,
+     ["key 'discretisation.spacing': must be in (0, 0.05), got 0.05"]),
+    ("spacing-above-h", "dam_break_quick", "discretisation.spacing", 0.06,
+     ["key 'discretisation.spacing': must be in (0, 0.05), got 0.06"]),
+    ("fractional-integer", "dam_break_quick", "discretisation.resort_interval", 2.5,
+     ["key 'discretisation.resort_interval': must be an integer in [0, 1e+06], got 2.5"]),
+    ("unknown-choice", "dam_break_quick", "time.mode", "fixd",
+     ["key 'time.mode': must be one of \"adaptive\", \"fixed\", got \"fixd\""]),
+    ("emission-frequency-negative", "cylinder_static_quick", "wake.emission_frequency", -1.0,
+     ["key 'wake.emission_frequency': must be in (0, 1e+06], got -1"]),
+    ("emission-frequency-zero", "cylinder_static_quick", "wake.emission_frequency", 0.0,
+     ["key 'wake.emission_frequency': must be in (0, 1e+06], got 0"]),
+    ("region-length-zero", "cylinder_static_quick", "wake.region_length", 0.0,
+     ["key 'wake.region_length': must be in (0, inf), got 0"]),
+    ("region-length-negative", "cylinder_static_quick", "wake.region_length", -1.0,
+     ["key 'wake.region_length': must be in (0, inf), got -1"]),
+    ("critical-reynolds-negative", "cylinder_static_quick", "wake.critical_reynolds", -1.0,
+     ["key 'wake.critical_reynolds': must be in [0, inf), got -1"]),
+    ("liquid-block-outside-tank", "dam_break_quick", "liquid_blocks.0.max", [0.5, 0.7, 0.5],
+     ["key 'liquid_blocks[0].min': the block [0, 0.5] x [0, 0.7] x [0, 0.5] must lie inside "
+      "the tank's inner box [0, 1.6] x [0, 0.6] x [0, 1]"]),
+    ("no-liquid", "dam_break_quick", "liquid_blocks", [],
+     ["key 'liquid_blocks': is required: a non-empty array of {min, max}"]),
+    ("obstacle-outside-tank", "cylinder_static_quick", "obstacles.0.position", [20.0, 4.0, 0.0],
+     ["key 'obstacles[0].position': the obstacle must be placed inside the tank's inner box "
+      "[0, 16] x [0, 8] x [0, 3]"]),
+    ("cylinder-through-wall", "cylinder_static_quick", "obstacles.0.position", [0.2, 4.0, 0.0],
+     ["key 'obstacles[0].radius': the cylinder (axis at x = 0.2 m at t = 0 s, radius 0.5 m) "
+      "must stay inside the tank's inner box [0, 16] x [0, 8] x [0, 3]"]),
+    ("cylinder-motion-leaves-tank", "cylinder_moving_quick", "obstacles.0.motion.velocity",
+     [5.0, 0.0, 0.0],
+     ["key 'obstacles[0].motion': the cylinder (axis at x = 33 m at t = 6 s, radius 0.5 m) "
+      "must stay inside the tank's inner box [0, 16] x [0, 4] x [0, 3] until "
+      "time.end_time = 6 s"]),
+]
+
+
+@pytest.mark.parametrize("base,key,value,fragments",
+                         [c[1:] for c in BAD_VALUES], ids=[c[0] for c in BAD_VALUES])
+def test_bad_value(tmp_path, base, key, value, fragments):
+    doc = scene(base)
+    _set(doc, key, value)
+    r, path, out = run_scene(tmp_path, doc)
+    assert_bad_input(r, path, out, *fragments)
+
+
+def test_misspelt_required_key_is_named(tmp_path):
+    doc = scene("dam_break_quick")
+    doc["discretisation"]["suport_radius"] = doc["discretisation"].pop("support_radius")
+    r, path, out = run_scene(tmp_path, doc)
+    assert_bad_input(r, path, out, "key 'discretisation.support_radius': is required",
+                     "suport_radius")
+
+
+def test_number_overflow(tmp_path):
+    text = json.dumps(scene("dam_break_quick")).replace('"support_radius": 0.05',
+                                                         '"support_radius": 1e400')
+    assert "1e400" in text
+    path = tmp_path / "scene.json"
+    path.write_text(text)
+    out = tmp_path / "scene.h5"
+    r = subprocess.run([str(WAKE_RUN), str(path), "--steps", "2", "--quiet", "--out", str(out)],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {path}: "), r.stderr
+    assert "1e400" in r.stderr, r.stderr
+    assert not out.exists()
+
+
+# --- variants ------------------------------------------------------------------------------------
+
+def _variants():
+    r = run(["--list-variants"])
+    assert r.returncode == 0, r.stderr
+    names = r.stdout.split()
+    assert "wcsph" in names, names
+    return names
+
+
+def test_unknown_variant_option(tmp_path):
+    r, path, out = run_scene(tmp_path, scene("dam_break_quick"), "--variant", "wcsp")
+    # The name came from the command line, so the message names the option, not the scene file.
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith("wake-run: option --variant: unknown variant 'wcsp' (known: "
+                               + ", ".join(_variants()) + ")"), r.stderr
+    assert not Path(out).exists()
+
+
+def test_unknown_variant_scene_key(tmp_path):
+    doc = scene("dam_break_quick")
+    doc["variant"] = "wcsp"
+    r, path, out = run_scene(tmp_path, doc)
+    assert_bad_input(r, path, out, "key 'variant'", "unknown variant 'wcsp'", "wcsph")
+
+
+# --- command line --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["--steps", "0"], "option --steps needs a positive integer, got '0'"),
+    (["--steps", "abc"], "option --steps needs a positive integer, got 'abc'"),
+    (["--threads", "-1"], "option --threads needs a positive integer, got '-1'"),
+    (["--stepz", "3"], "unknown option '--stepz'"),
+], ids=["steps-zero", "steps-text", "threads-negative", "unknown-option"])
+def test_bad_option(tmp_path, args, message):
+    out = tmp_path / "x.h5"
+    r = run([SCENES / "dam_break_quick.json", "--quiet", "--out", out, *args])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {message}\n(see wake-run --help)\n", r.stderr
+    assert not out.exists()
+
+
+def test_output_folder_missing(tmp_path):
+    """Not bad scene input: the HDF5 file cannot be created. Exit code 1, the path named."""
+    out = tmp_path / "no_such_folder" / "run.h5"
+    r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--quiet", "--out", out])
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {out}: cannot create the HDF5 file: H5Fcreate failed\n", r.stderr
+    assert not out.parent.exists()
+
+
+# --- files ---------------------------------------------------------------------------------------
+
+def test_scene_file_missing(tmp_path):
+    path = tmp_path / "does_not_exist.json"
+    out = tmp_path / "x.h5"
+    r = run([path, "--steps", "2", "--quiet", "--out", out])
+    assert_bad_input(r, path, out, "key '<file>': cannot be opened for reading")
+
+
+@pytest.mark.parametrize("text,fragments", [
+    ('{"name": "x", "seed": 1,, }',
+     ["key '<file>': is not valid JSON: ", "parse error at line 1, column 25"]),
+    ("", ["key '<file>': is not valid JSON: ", "unexpected end of input"]),
+    ("[1, 2]", ["key '<top>': must be an object, got array"]),
+], ids=["syntax-error", "empty-file", "not-an-object"])
+def test_invalid_json(tmp_path, text, fragments):
+    r, path, out = run_scene(tmp_path, text)
+    assert_bad_input(r, path, out, *fragments)
+
+
+# A unit tetrahedron, outward oriented; the mesh cases change one face.
+TETRA_VERTICES = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+TETRA_FACES = ["0 2 1", "0 1 3", "0 3 2", "1 2 3"]
+
+
+def off(faces, vertices=TETRA_VERTICES):
+    return f"OFF\n{vertices.count(chr(10))} {len(faces)} 0\n{vertices}" + \
+        "".join(f"3 {f}\n" for f in faces)
+
+
+def mesh_scene(tmp_path, file_name, content):
+    if content is not None:
+        (tmp_path / file_name).write_text(content)
+    doc = scene("bunny_quick")
+    o = doc["obstacles"][0]
+    o.update(file=file_name, scale=1.0)
+    o.pop("y_up")
+    return run_scene(tmp_path, doc, steps=1)
+
+
+def test_closed_mesh_runs(tmp_path):
+    """The control for the mesh cases: the whole tetrahedron is accepted."""
+    r, _, out = mesh_scene(tmp_path, "tetra.off", off(TETRA_FACES))
+    assert r.returncode == 0, r.stderr
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "completed"
+
+
+@pytest.mark.parametrize("file_name,content,problem", [
+    ("missing.off", None, None),
+    ("text.off", "this is a text file, not a mesh\n",
+     "cannot be read as a polygon mesh (unknown format, bad syntax or non-manifold faces)"),
+    ("open.off", off(TETRA_FACES[:3]), "is not closed (3 border edges)"),
+    ("repeated_vertex.off", off(TETRA_FACES[:3] + ["1 2 2"]),
+     "cannot be read as a polygon mesh (unknown format, bad syntax or non-manifold faces)"),
+    ("flat.off", off(TETRA_FACES, "0 0 0\n1 0 0\n0 1 0\n0.5 0.5 0\n"),
+     "has 1 degenerate (zero-area) faces, e.g. face 3"),
+], ids=["missing-file", "not-a-mesh", "open-mesh", "face-with-repeated-vertex",
+        "zero-area-face"])
+def test_bad_mesh(tmp_path, file_name, content, problem):
+    r, path, out = mesh_scene(tmp_path, file_name, content)
+    mesh = tmp_path / file_name
+    if content is None:
+        assert_bad_input(r, path, out, f"key 'obstacles[0].file': mesh file '{mesh}' does not "
+                         "exist or is not a file (No such file or directory)")
+    else:
+        assert_bad_input(r, path, out, f"key 'obstacles[0]': mesh '{mesh}': {problem}")
+
+
+# --- checkpoints ---------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def checkpointed_run(tmp_path_factory):
+    """A real 2-step dam-break run with a checkpoint of step 2: (h5 path, checkpoint bytes)."""
+    work = tmp_path_factory.mktemp("ckpt")
+    out = work / "run.h5"
+    r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--checkpoint-every", "1",
+             "--quiet", "--threads", "2", "--out", out])
+    assert r.returncode == 0, r.stderr
+    return out, Path(str(out) + ".ckpt").read_bytes()
+
+
+@pytest.mark.parametrize("keep,message", [
+    (0.5, "damaged checkpoint: payload of {payload} bytes, header says {header}"),
+    (-1, "damaged checkpoint: payload of {payload} bytes, header says {header}"),
+    (20, "not a wake-run checkpoint"),
+    (0, "not a wake-run checkpoint"),
+], ids=["truncated-to-half", "last-byte-cut", "header-cut", "empty"])
+def test_truncated_checkpoint(tmp_path, checkpointed_run, keep, message):
+    """--resume of a truncated checkpoint: exit 2, the checkpoint named; the run's file untouched."""
+    h5, data = checkpointed_run
+    n = {0.5: len(data) // 2, -1: len(data) - 1}.get(keep, keep)
+    ckpt = tmp_path / "cut.ckpt"
+    ckpt.write_bytes(data[:n])
+    header_size = 32  # magic, version, byte-order mark, payload size, hash (checkpoint.h)
+    message = message.format(payload=n - header_size, header=len(data) - header_size)
+    out = tmp_path / "run.h5"
+    out.write_bytes(h5.read_bytes())
+    before = sha256(out)
+    r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", out])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {ckpt}: {message}\n", r.stderr
+    assert sha256(out) == before
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "completed"
+        assert assert_frames_good(f)[-1] == 2
+
+
+def test_checkpoint_missing(tmp_path):
+    ckpt = tmp_path / "none.ckpt"
+    r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", tmp_path / "x.h5"])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {ckpt}: cannot be opened for reading\n", r.stderr
+    assert not (tmp_path / "x.h5").exists()
+
+
+# --- run-time faults: exit 1, step + particle named, frames before the fault intact -------------
+
+FAULT_RE = re.compile(r"^wake-run: fault after (\d+) steps, t = \S+ s, (\d+) frames: "
+                      r"(step (\d+) \(t = \S+ s\): particle id (\d+): speed blow-up; "
+                      r"position \(.+\) m, velocity \(.+\) m/s, density \S+ kg/m\^3, "
+                      r"pressure \S+ Pa \(limits: density <= 2000, speed <= ([\d.]+)\))\n$")
+
+
+def check_fault(r, out, limit):
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    m = FAULT_RE.match(r.stderr)
+    assert m, r.stderr
+    steps_done, frames, message = int(m[1]), int(m[2]), m[3]
+    fault_step, particle, speed = int(m[4]), int(m[5]), float(m[6])
+    assert fault_step == steps_done and speed == limit, (fault_step, steps_done, speed)
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "fault"
+        assert f.attrs["message"] == message
+        frame_steps = assert_frames_good(f, max_speed=limit)
+        assert len(frame_steps) == frames >= 2, (frame_steps, frames)
+        assert frame_steps[-1] < fault_step
+        rows = f["steps/step"][...]
+        assert np.array_equal(rows, np.arange(1, fault_step)), rows  # every step before the fault
+        assert np.all(np.isfinite(f["steps/max_speed"][...]))
+        assert particle in f["frames"][sorted(f["frames"])[-1]]["id"][...]
+    xmf = Path(out).with_suffix(".xmf").read_text()
+    assert xmf.count("<Time Value") == frames, "the XDMF sidecar does not list every frame"
+    return fault_step
+
+
+def test_fault_speed_limit(tmp_path):
+    """faults.max_speed = 0.2 m/s: the collapsing column passes it after ~20 steps."""
+    doc = scene("dam_break_quick")
+    doc["faults"] = {"max_speed": 0.2}
+    r, _, out = run_scene(tmp_path, doc, "--output-interval", "0.002", steps=200, threads=2)
+    fault_step = check_fault(r, out, 0.2)
+    assert 5 < fault_step < 200
+
+
+def test_fault_extreme_gravity(tmp_path):
+    """10^4 g on the dam break: the speed of sound (35 m/s) is passed within 5 steps."""
+    doc = scene("dam_break_quick")
+    doc["fluid"]["gravity"] = [0.0, 0.0, -9.81e4]
+    r, _, out = run_scene(tmp_path, doc, "--output-interval", "1e-6", steps=50, threads=2)
+    assert check_fault(r, out, 35.0) <= 5
+
+
+def _file_size_limit(n):
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # write() then fails with EFBIG
+        resource.setrlimit(resource.RLIMIT_FSIZE, (n, n))
+    return limit
+
+
+def test_output_write_fails_mid_run(tmp_path):
+    out = tmp_path / "full.h5"
+    r = subprocess.run([str(WAKE_RUN), str(SCENES / "dam_break_quick.json"), "--steps", "200",
+                        "--quiet", "--threads", "2", "--output-interval", "0.002",
+                        "--out", str(out)], capture_output=True, text=True, timeout=120,
+                       preexec_fn=_file_size_limit(4_000_000))
+    with h5py.File(out, "r") as f:  # before the exit code: this part already holds
+        assert len(assert_frames_good(f)) >= 2
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {out}: "), r.stderr
+    assert "terminate called" not in r.stderr

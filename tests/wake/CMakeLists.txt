@@ -1,0 +1,17 @@
+# Turbulent wake synthesis (paper section 4, Eqs. 4-10; METHOD.md sections 5-7): filament
+# sampling, shed circulation, emission, superposition and refinement on hand-built states.
+wake_add_gtest(wake_tests
+  SOURCES filament_sampling_test.cpp polygon_ordering_test.cpp shed_circulation_test.cpp
+          filament_emission_test.cpp induced_velocity_superposition_test.cpp
+          filament_advection_test.cpp grid_evaluation_test.cpp
+  LIBS wake_synthesis)
+
+# The same on whole scenes (seconds each): a frozen filament in a tank, emission timing and
+# removal on the static cylinder channel, checkpoint and resume of the filament variant, the
+# vortex particle variant's emission against a brute-force oracle.
+wake_add_gtest(wake_physics_tests
+  SOURCES frozen_filament_test.cpp filament_scene_test.cpp filament_checkpoint_test.cpp
+          vortex_particle_stage_test.cpp
+  LIBS wake_runner wake_synthesis LABELS physics)
+target_compile_definitions(wake_physics_tests
+  PRIVATE WAKE_SCENE_DIR="${CMAKE_SOURCE_DIR}/experiments/scenes")

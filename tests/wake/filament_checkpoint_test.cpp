@@ -1,0 +1,77 @@
+// Checkpoint and resume of the filament variant (experiments/runner/checkpoint.h): the static
+// cylinder channel with Re0 = 500 and f = 10 / s, 50 steps (t ~ 0.24 s, filaments alive),
+// checkpoint written and read back into a fresh Simulation, then 40 more steps both ways (across
+// the event at 0.3 s and a Z-order re-sort at step 60): liquid and filament nodes bit-identical.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "../runner/scene_paths.h"
+#include "runner/checkpoint.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+
+namespace wake {
+namespace {
+
+SceneConfig lowReynoldsCylinder() {
+  std::ifstream in(test::scenePath("cylinder_static_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", 10.0}};
+  return parseScene(doc, test::scenePath("cylinder_static_quick"));
+}
+
+TEST(FilamentCheckpoint, ResumedRunIsBitIdentical) {
+  const SceneConfig scene = lowReynoldsCylinder();
+  Simulation full(scene, "filament", makeDefaultRegistry(), 1);
+  for (int k = 0; k < 50; ++k) full.step();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "wake_filament_checkpoint.ckpt").string();
+  writeCheckpoint(path, makeCheckpoint(full, 1.0, 1.0));
+  const Checkpoint c = readCheckpoint(path);
+  ASSERT_GT(c.filaments.filamentCount(), 0u);
+  EXPECT_EQ(c.filaments.nodeCount(), full.state().filaments.nodeCount());
+  EXPECT_EQ(c.next_emission_time, full.state().next_emission_time);
+
+  Simulation resumed(parseScene(nlohmann::json::parse(c.scene_document), c.scene_origin), c.variant,
+                     makeDefaultRegistry(), 1);
+  ASSERT_EQ(c.variant, "filament");
+  restoreCheckpoint(c, resumed.state());
+  const double t_checkpoint = full.state().time;
+  for (int k = 0; k < 40; ++k) {
+    full.step();
+    resumed.step();
+  }
+  const SimulationState& a = full.state();
+  const SimulationState& b = resumed.state();
+  ASSERT_LT(t_checkpoint, 0.3);
+  ASSERT_GT(a.time, 0.3);  // an emission event after the checkpoint
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(a.time, b.time);
+  ASSERT_EQ(a.fluid.size(), b.fluid.size());
+  for (std::size_t i = 0; i < a.fluid.size(); ++i) {
+    ASSERT_EQ(a.fluid.id[i], b.fluid.id[i]) << "slot " << i;
+    ASSERT_EQ(a.fluid.position[i], b.fluid.position[i]) << "slot " << i;
+    ASSERT_EQ(a.fluid.velocity[i], b.fluid.velocity[i]) << "slot " << i;
+    ASSERT_EQ(a.fluid.induced_velocity[i], b.fluid.induced_velocity[i]) << "slot " << i;
+  }
+  ASSERT_EQ(a.filaments.filamentCount(), b.filaments.filamentCount());
+  ASSERT_GT(a.filaments.filamentCount(), 0u);
+  for (std::size_t f = 0; f < a.filaments.filamentCount(); ++f) {
+    EXPECT_EQ(a.filaments.filament(f).circulation, b.filaments.filament(f).circulation);
+    EXPECT_EQ(a.filaments.filament(f).node_count, b.filaments.filament(f).node_count);
+  }
+  ASSERT_EQ(a.filaments.nodeCount(), b.filaments.nodeCount());
+  for (std::size_t k = 0; k < a.filaments.nodeCount(); ++k) {
+    ASSERT_EQ(a.filaments.nodes()[k], b.filaments.nodes()[k]) << "node " << k;
+    ASSERT_EQ(a.filaments.segmentEnabled()[k], b.filaments.segmentEnabled()[k]) << "node " << k;
+  }
+  EXPECT_EQ(a.next_emission_time, b.next_emission_time);
+  EXPECT_EQ(a.wake_diagnostics.elements_emitted, b.wake_diagnostics.elements_emitted);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace wake

@@ -1,0 +1,104 @@
+// The filament variant on the static cylinder channel (cylinder_static_quick, 12 K liquid), with
+// Re0 lowered to 500 so that separation points exist from the start (Re ~ 1,500 at v0 = 1.5 m/s,
+// L = 1 m, mu = 1) and f = 10 / s, for 250 steps (about 1.2 s): emission only on the first step
+// starting at or after each k / f (k >= 1), none in between; the alive filaments' centroids stay
+// inside Cv; the per-step diagnostics match state.filaments; a filament moved out of Cv is
+// removed (by removeFilamentsOutside directly, and by the advection stage of the next step).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "../runner/scene_paths.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+#include "wake/filament_wake_stages.h"
+
+namespace wake {
+namespace {
+
+constexpr double kFrequency = 10.0;
+
+SceneConfig lowReynoldsCylinder() {
+  std::ifstream in(test::scenePath("cylinder_static_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}};
+  return parseScene(doc, test::scenePath("cylinder_static_quick"));
+}
+
+Vec3 centroid(std::span<const Vec3> nodes) {
+  Vec3 c{};
+  for (const Vec3& p : nodes) c += p;
+  return c / static_cast<double>(nodes.size());
+}
+
+TEST(FilamentScene, EmissionTimingRegionAndDiagnostics) {
+  Simulation sim(lowReynoldsCylinder(), "filament", makeDefaultRegistry(), 1);
+  SimulationState& s = sim.state();
+  ASSERT_EQ(s.wake.critical_reynolds, 500.0);
+  // Events k / f, k >= 1: the number of events at or before t (same 1e-9 tolerance as the code).
+  auto eventsBy = [](double t) { return std::floor(t * kFrequency + 1e-9); };
+  double events_seen = 0.0;
+  int emitting_steps = 0, timing_errors = 0, region_errors = 0;
+  std::string first_errors;
+  for (int step = 0; step < 250; ++step) {
+    const double t0 = s.time;
+    sim.step();
+    const WakeDiagnostics& d = s.wake_diagnostics;
+    const bool event = eventsBy(t0) > events_seen;
+    if (event) events_seen = eventsBy(t0);
+    const bool emitted = d.elements_emitted > 0;
+    emitting_steps += emitted ? 1 : 0;
+    if (event != emitted || (event && d.separation_points == 0)) {
+      ++timing_errors;
+      if (timing_errors <= 5)
+        first_errors += "step " + std::to_string(step) + " starting at t = " + std::to_string(t0) +
+                        " s: event due " + (event ? "yes" : "no") + ", filaments emitted " +
+                        std::to_string(d.elements_emitted) + "\n";
+    }
+    // 2 d0 = 0.125 m slabs across a 1 m cylinder: at most 9 filaments per event.
+    EXPECT_LE(d.elements_emitted, 9u) << "step " << step;
+    ASSERT_EQ(d.filaments_alive, s.filaments.filamentCount()) << "step " << step;
+    ASSERT_EQ(d.filament_nodes, s.filaments.nodeCount()) << "step " << step;
+    double gamma = 0.0;
+    for (const Filament& f : s.filaments.filaments()) gamma += f.circulation;
+    ASSERT_DOUBLE_EQ(d.total_circulation, gamma) << "step " << step;
+    for (std::size_t f = 0; f < s.filaments.filamentCount(); ++f)
+      region_errors += s.wake_region.contains(centroid(s.filaments.nodes(f))) ? 0 : 1;
+  }
+  std::printf("t = %.3f s: %.0f events, %d emitting steps, %zu filaments alive (%zu nodes)\n",
+              s.time, events_seen, emitting_steps, s.filaments.filamentCount(),
+              s.filaments.nodeCount());
+  EXPECT_EQ(timing_errors, 0) << first_errors;
+  EXPECT_EQ(region_errors, 0);
+  EXPECT_GE(events_seen, 10.0);
+  ASSERT_GE(s.filaments.filamentCount(), 2u);
+
+  // removeFilamentsOutside on a copy: filament 0 moved 100 m downstream of Cv goes, the others
+  // stay as they were.
+  const Domain cv = s.wake_region;
+  FilamentSet copy = s.filaments;
+  const Filament first = copy.filament(0);
+  for (std::size_t k = first.first_node; k < first.first_node + first.node_count; ++k)
+    copy.nodes()[k].x = cv.max.x + 100.0;
+  EXPECT_EQ(removeFilamentsOutside(copy, cv), 1u);
+  ASSERT_EQ(copy.filamentCount(), s.filaments.filamentCount() - 1);
+  for (std::size_t f = 0; f < copy.filamentCount(); ++f) {
+    const auto a = copy.nodes(f), b = s.filaments.nodes(f + 1);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "filament " << f + 1;
+    EXPECT_EQ(copy.filament(f).circulation, s.filaments.filament(f + 1).circulation);
+  }
+
+  // The same inside the simulation: the next step's advection removes it.
+  for (std::size_t k = first.first_node; k < first.first_node + first.node_count; ++k)
+    s.filaments.nodes()[k].x = cv.max.x + 100.0;
+  sim.step();
+  for (const Vec3& p : s.filaments.nodes()) ASSERT_LT(p.x, cv.max.x + 50.0);
+}
+
+}  // namespace
+}  // namespace wake

@@ -1,0 +1,152 @@
+// A frozen filament (METHOD.md section 7: "a test must show that a frozen filament gives bounded
+// velocities over many steps"). A small tank of still water (0.5 x 0.5 x 0.3 m, 4,800 liquid
+// particles at 0.025 m) holds a horizontal vortex ring of radius 0.08 m (32 nodes, Gamma =
+// 1e-2 m^2/s, delta = h / 2) that never moves. A pipeline of the WCSPH stages with one stage in
+// between, removeInducedVelocity + addInducedVelocity of the ring over the whole liquid, runs
+// 1,000 steps. kReplace keeps |v| below the SPH speed of the same tank without the ring plus
+// twice the ring's largest induced speed; kAccumulate (Eq. 9 read as an increment) grows to many
+// times that.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <numbers>
+
+#include "../runner/scene_paths.h"
+#include "core/simulation_state.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+#include "variants/wcsph_stages.h"
+#include "vortex/biot_savart.h"
+#include "wake/induced_velocity_superposition.h"
+
+namespace wake {
+namespace {
+
+constexpr int kSteps = 1000;
+
+SceneConfig smallTank() {
+  std::ifstream in(test::scenePath("hydrostatic_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["tank"]["max"] = {0.5, 0.5, 0.5};
+  doc["liquid_blocks"][0]["max"] = {0.5, 0.5, 0.3};
+  return parseScene(doc, test::scenePath("hydrostatic_quick"));
+}
+
+struct FrozenRing {
+  FilamentSet ring;
+  WakeParameters::Superposition mode = WakeParameters::Superposition::kReplace;
+  SuperpositionWork work;
+  double max_induced = 0.0;  // m/s, largest |u'| applied over the run
+};
+
+std::shared_ptr<FrozenRing> makeRing(WakeParameters::Superposition mode) {
+  auto r = std::make_shared<FrozenRing>();
+  std::vector<Vec3> nodes;
+  for (int k = 0; k < 32; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 32;
+    nodes.push_back({0.25 + 0.08 * std::cos(a), 0.25 + 0.08 * std::sin(a), 0.15});
+  }
+  r->ring.add(nodes, 1e-2, 0.025);
+  r->mode = mode;
+  return r;
+}
+
+VariantRegistry registryWith(const std::shared_ptr<FrozenRing>& ring) {
+  VariantRegistry registry = makeDefaultRegistry();
+  registry.add({"frozen_ring", "WCSPH + the induced velocity of a fixed ring (test only)",
+                [ring](SimulationState& state) {
+                  Pipeline p;
+                  appendSphForceStages(p, state);
+                  p.append({"frozen ring", TimingColumn::kTurbulentWakeSynthesis,
+                            [ring](SimulationState& s) {
+                              removeInducedVelocity(s.fluid, ring->mode);
+                              const InducedVelocityField field = [&](std::span<const Vec3> x,
+                                                                     std::span<Vec3> u) {
+                                inducedVelocity(ring->ring, x, u);
+                              };
+                              const SuperpositionResult r =
+                                  addInducedVelocity(s.fluid, s.domain, field, ring->work);
+                              ring->max_induced = std::max(ring->max_induced, r.max_induced_speed);
+                            }});
+                  appendSphIntegrationStages(p, state);
+                  return p;
+                }});
+  return registry;
+}
+
+// Max |v| over all liquid, and over the liquid within 0.04 m of the ring's core circle (where
+// |u'| is largest; the tank's own sloshing is largest at the walls and the surface).
+struct Speeds {
+  double all = 0.0, near_ring = 0.0;
+};
+Speeds maxLiquidSpeed(const SimulationState& s) {
+  Speeds out;
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
+    const Vec3& x = s.fluid.position[i];
+    const double v = norm(s.fluid.velocity[i]);
+    out.all = std::max(out.all, v);
+    const double from_core = std::hypot(std::hypot(x.x - 0.25, x.y - 0.25) - 0.08, x.z - 0.15);
+    if (from_core < 0.04) out.near_ring = std::max(out.near_ring, v);
+  }
+  return out;
+}
+
+struct RunPeaks {
+  double all = 0.0;    // m/s, max |v| after any step
+  double early = 0.0;  // m/s, max |v| near the ring over the first 50 steps
+  double late = 0.0;   // m/s, max |v| near the ring over the second half
+  int steps = 0;
+};
+
+// Runs up to kSteps steps; stops early once |v| passes `stop_above` or the run faults.
+RunPeaks run(const std::string& variant, const VariantRegistry& registry, double stop_above) {
+  Simulation sim(smallTank(), variant, registry, 1);
+  RunPeaks peaks;
+  try {
+    while (peaks.steps < kSteps && peaks.all <= stop_above) {
+      sim.step();
+      const Speeds v = maxLiquidSpeed(sim.state());
+      peaks.all = std::max(peaks.all, v.all);
+      if (++peaks.steps > kSteps / 2) peaks.late = std::max(peaks.late, v.near_ring);
+      if (peaks.steps <= 50) peaks.early = std::max(peaks.early, v.near_ring);
+    }
+  } catch (const std::exception& e) {
+    std::printf("%s stopped at step %d: %s\n", variant.c_str(), peaks.steps, e.what());
+  }
+  return peaks;
+}
+
+TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
+  const auto replace = makeRing(WakeParameters::Superposition::kReplace);
+  const auto accumulate = makeRing(WakeParameters::Superposition::kAccumulate);
+  const RunPeaks sph = run("wcsph", registryWith(replace), 1e9);
+  ASSERT_EQ(sph.steps, kSteps);
+  const RunPeaks replaced = run("frozen_ring", registryWith(replace), 1e9);
+  ASSERT_EQ(replaced.steps, kSteps);
+  const double u_max = replace->max_induced;
+  // The accumulating run stops once it is clearly unbounded (20 x the replace run's peak).
+  const RunPeaks accumulated = run("frozen_ring", registryWith(accumulate), 20.0 * replaced.all);
+  std::printf(
+      "max |v| over %d steps (near the ring: steps 1-50, 501-1000): without ring %.3e (%.3e, "
+      "%.3e) m/s; ring's max |u'| %.3e m/s; kReplace %.3e (%.3e, %.3e) m/s; kAccumulate reached "
+      "%.3e m/s after %d steps\n",
+      kSteps, sph.all, sph.early, sph.late, u_max, replaced.all, replaced.early, replaced.late,
+      accumulated.all, accumulated.steps);
+  ASSERT_GT(u_max, 1e-2);  // the ring acts on the liquid
+  EXPECT_LT(replaced.all, sph.all + 2.0 * u_max);
+  EXPECT_LT(replaced.late, sph.late + 2.0 * u_max);
+  // The ring's part is present, once, in the velocity near it. (Later the SPH forces, which see
+  // the superposed velocity, build up an opposing SPH part: near the ring |v| falls back to the
+  // ring-free level over the second half; printed above, not asserted.)
+  EXPECT_GT(replaced.early, 0.5 * u_max);
+  EXPECT_LT(replaced.early, sph.early + 2.0 * u_max);
+  EXPECT_GT(accumulated.all, 10.0 * replaced.all);
+}
+
+}  // namespace
+}  // namespace wake

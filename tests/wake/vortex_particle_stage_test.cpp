@@ -1,0 +1,109 @@
+// The vortex particle variant (Shao et al. 2013, reconstructed) on the static cylinder channel:
+// one emission event checked against a brute-force oracle (every separation point's nearest
+// liquid particle found by a loop over all liquid; the count of distinct ones, and the total
+// vortex strength sum_p omega_p V_p = sum_s Gamma_s l_s e_s of METHOD.md section 9 as assumed in
+// wake/vortex_particle_stages.h), and the emission clock over a run (elements only on the first
+// step at or after each k / f).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "../runner/scene_paths.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+#include "vortex/separation_detection.h"
+#include "wake/filament_emission.h"
+#include "wake/vortex_particle_stages.h"
+
+namespace wake {
+namespace {
+
+SceneConfig cylinder(double frequency) {
+  std::ifstream in(test::scenePath("cylinder_static_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", frequency}};
+  return parseScene(doc, test::scenePath("cylinder_static_quick"));
+}
+
+TEST(VortexParticleStage, OneEventMatchesBruteForce) {
+  Simulation sim(cylinder(5.0), "vortex_particle", makeDefaultRegistry(), 1);
+  for (int k = 0; k < 30; ++k) sim.step();
+  SimulationState& s = sim.state();
+  s.fluid_grid.build(s.fluid.position);
+  SeparationResult sep;
+  detectSeparation(s, s.wake.critical_reynolds, sep);
+  ASSERT_GT(sep.points.size(), 10u);
+
+  // Oracle: nearest liquid by brute force, slabs per body, strength per point.
+  const Vec3 e = s.wake.flow_velocity / norm(s.wake.flow_velocity);
+  const double slab = s.wake.slabWidth();
+  std::map<std::uint16_t, std::set<long>> slabs;
+  for (const std::uint32_t b : sep.points)
+    slabs[s.boundary.body[b]].insert(
+        static_cast<long>(std::floor(dot(e, s.boundary.position[b]) / slab)));
+  std::set<std::uint32_t> nearest;
+  Vec3 strength{};
+  for (const std::uint32_t b : sep.points) {
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t j = 0;
+    for (std::uint32_t i = 0; i < s.fluid.size(); ++i) {
+      const double d2 = squaredNorm(s.fluid.position[i] - s.boundary.position[b]);
+      if (d2 < best) best = d2, j = i;
+    }
+    ASSERT_LT(std::sqrt(best), s.kernel.supportRadius());  // wetted points have liquid within h
+    nearest.insert(j);
+    const Vec3 u = sep.mean_relative_velocity[b];
+    const Vec3 axis = cross(s.boundary.normal[b], u);
+    const double gamma = squaredNorm(u) / (2.0 * s.wake.emission_frequency);
+    const double d = 2.0 * s.wake.section_half_width;  // l_s = (2 d0)^2 / (slab n_slabs)
+    const double length = d * d / (slab * static_cast<double>(slabs[s.boundary.body[b]].size()));
+    strength += axis / norm(axis) * (gamma * length);
+  }
+
+  const std::size_t before = s.vortex_particles.size();
+  NeighbourLists scratch;
+  const std::size_t added = shedVortexParticles(s, sep, scratch);
+  EXPECT_EQ(added, nearest.size());
+  EXPECT_EQ(s.vortex_particles.size(), before + added);
+  Vec3 shed{};
+  for (std::size_t p = before; p < s.vortex_particles.size(); ++p) {
+    shed += s.vortex_particles.omega[p] * s.vortex_particles.volume[p];
+    EXPECT_EQ(s.vortex_particles.birth_time[p], s.time);
+  }
+  EXPECT_LT(norm(shed - strength), 1e-12 * norm(strength)) << "total vortex strength, m^3/s";
+}
+
+TEST(VortexParticleStage, EmitsOnlyAtEvents) {
+  constexpr double kFrequency = 10.0;
+  Simulation sim(cylinder(kFrequency), "vortex_particle", makeDefaultRegistry(), 1);
+  SimulationState& s = sim.state();
+  double events = 0.0;
+  int emitting = 0;
+  for (int step = 0; step < 250; ++step) {
+    const double t0 = s.time;
+    const std::size_t before = s.vortex_particles.size();
+    sim.step();
+    const double due = std::floor(t0 * kFrequency + 1e-9);
+    const bool event = due > events;
+    events = std::max(events, due);
+    const WakeDiagnostics& d = s.wake_diagnostics;
+    EXPECT_EQ(event, d.elements_emitted > 0) << "step " << step << " at t = " << t0;
+    emitting += d.elements_emitted > 0;
+    // Between events the particle count can only fall (removal outside Cv or the liquid).
+    if (!event) {
+      EXPECT_LE(s.vortex_particles.size(), before);
+    }
+    EXPECT_EQ(d.vortex_particles, s.vortex_particles.size());
+    for (const Vec3& x : s.vortex_particles.position) EXPECT_TRUE(s.wake_region.contains(x));
+  }
+  EXPECT_EQ(emitting, static_cast<int>(events)) << "one emitting step per event";
+  EXPECT_GE(emitting, 10);
+}
+
+}  // namespace
+}  // namespace wake
