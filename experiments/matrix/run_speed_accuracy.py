@@ -1,0 +1,123 @@
+"""Runs the speed-accuracy sweeps and writes results/speed_accuracy/{table.md,table.csv,cost_error.png}.
+
+    /usr/bin/python3 experiments/matrix/run_speed_accuracy.py --out results/speed_accuracy
+
+Four trades (analysis/speed_accuracy.py documents every error and its reference):
+ 1. spacing: hydrostatic_quick, wcsph, liquid spacing s in SPACINGS with h = 2 s (the coupled pair
+    does not fit sweep.py's product grid, so the jobs are built here: the derived scene files are
+    written to <out>/runs/scenes/), max_dt 10 ms (so dt = cfl h / c at every spacing), to the
+    scene's end time (2 s).
+ 2. cfl: experiments/sweeps/speed_accuracy_cfl.json (dam_break_quick, time.cfl grid, frames every
+    5 ms so the front can be compared at common times, max_dt raised from the scene's 1 ms to
+    10 ms so that cfl = 0.8 sets the step), expanded by sweep.py, to 0.4 s.
+ 3. filament resolution: build/validation/vortex_ring/ring_convergence (N = 16 .. 4096 segments,
+    midpoint and exact_segment, 1 thread) -> <out>/ring_convergence.csv.
+ 4. core radius: the C++ Biot-Savart (the `wake` Python module in <build>/python, 1 thread) on a
+    ring of radius R = 1 with core delta, N = the smallest power of two with segments <= delta
+    (the runner's refinement rule: node_spacing defaults to max(delta, 2 d0)), timed, on the 129
+    axis points of the ring validation -> <out>/ring_core.csv.
+Every wake-run job runs with --threads 1, one at a time; completed runs are skipped on a re-run.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(ROOT))
+from executors import Job, execute  # noqa: E402
+from run_matrix import SCENES, default_wake_run  # noqa: E402
+from sweep import expand, load_definition  # noqa: E402
+
+SPACINGS = (0.05, 1.0 / 30.0, 0.025, 0.02)   # hydrostatic_quick's 0.6 x 0.6 x 0.5 block divides by each
+CFL_SWEEP = ROOT / "experiments" / "sweeps" / "speed_accuracy_cfl.json"
+CORE_RADII = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)   # delta / R
+RING_MAX_SEGMENTS = 4096
+
+
+def spacing_jobs(out: Path, threads: int = 1) -> list[Job]:
+    base = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    (out / "scenes").mkdir(parents=True, exist_ok=True)
+    jobs = []
+    for s in SPACINGS:
+        doc = copy.deepcopy(base)
+        doc["discretisation"]["spacing"] = s
+        doc["discretisation"]["support_radius"] = 2.0 * s
+        doc["time"]["max_dt"] = 0.01   # the scene's 1 ms cap would set dt at s = 0.05 instead of cfl h / c
+        name = f"hydrostatic_quick_wcsph_spacing={s:.4g}"
+        path = out / "scenes" / f"{name}.json"
+        path.write_text(json.dumps(doc, indent=2) + "\n")
+        jobs.append(Job(name, str(path), "wcsph", ("--threads", str(threads))))
+    return jobs
+
+
+def run_core_trade(build: Path, csv_path: Path, repeat_s: float = 0.05) -> None:
+    """Axis velocity of a ring with core delta (N by the refinement rule) against the singular
+    closed form Gamma R^2 / (2 (R^2 + z^2)^1.5), R = Gamma = 1, with seconds per evaluation."""
+    import numpy as np
+    from analysis.speed_accuracy import axis_error_singular, ring_axis_points
+    sys.path.insert(0, str(build / "python"))
+    import wake  # noqa: E402
+
+    points = ring_axis_points()
+    rows = ["delta_over_R,N,method,value,error,seconds"]
+    for delta in CORE_RADII:
+        n = 16
+        while 2.0 * np.pi / n > delta:
+            n *= 2
+        a = 2.0 * np.pi * np.arange(n) / n
+        nodes = np.column_stack([np.cos(a), np.sin(a), np.zeros(n)])
+        for method in ("midpoint", "exact_segment"):
+            calls, start = 0, time.perf_counter()
+            while True:
+                u = wake.induced_velocity(points, nodes, [(0, n, 1.0, delta)], method, 1)
+                calls += 1
+                if time.perf_counter() - start >= repeat_s:
+                    break
+            seconds = (time.perf_counter() - start) / calls
+            err = axis_error_singular(u, points)
+            rows.append(f"{delta:.6g},{n},{method},{err:.6e},{err:.6e},{seconds:.6e}")
+    csv_path.write_text("\n".join(rows) + "\n")
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", type=Path, default=ROOT / "results" / "speed_accuracy")
+    ap.add_argument("--wake-run", type=Path, default=default_wake_run())
+    ap.add_argument("--trades", default="spacing,cfl,resolution,core",
+                    help="comma-separated subset of spacing,cfl,resolution,core")
+    ap.add_argument("--analyse-only", action="store_true", help="only rebuild the table and plot")
+    a = ap.parse_args(argv)
+    trades = set(a.trades.split(","))
+    build = Path(os.environ.get("WAKE_BUILD_DIR", ROOT / "build"))
+    runs = a.out / "runs"
+    runs.mkdir(parents=True, exist_ok=True)
+    failed = []
+    if not a.analyse_only:
+        if "spacing" in trades:
+            failed += execute(spacing_jobs(runs), runs, a.wake_run)
+        if "cfl" in trades:
+            d = load_definition(CFL_SWEEP)
+            failed += execute(expand(d, runs, d["variants"]), runs, a.wake_run)
+        if "resolution" in trades:
+            prog = build / "validation" / "vortex_ring" / "ring_convergence"
+            csv = subprocess.run([str(prog), "--max-segments", str(RING_MAX_SEGMENTS), "--threads", "1"],
+                                 check=True, capture_output=True, text=True).stdout
+            (a.out / "ring_convergence.csv").write_text(csv)
+        if "core" in trades:
+            run_core_trade(build, a.out / "ring_core.csv")
+    from analysis.speed_accuracy import main as analyse  # noqa: E402
+    rc = analyse([str(a.out)])
+    return 1 if failed or rc else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
