@@ -95,6 +95,8 @@ void readWake(JsonReader r, SceneConfig& s) {
   w.superposition = r.choice("superposition", "replace", {"replace", "accumulate"}) == "accumulate"
                         ? WakeParameters::Superposition::kAccumulate
                         : WakeParameters::Superposition::kReplace;
+  w.evaluation_interval = static_cast<int>(
+      r.integer("evaluation_interval", w.evaluation_interval, Range::closed(1, 1000)));
   w.evaluation_spacing = r.number("evaluation_spacing", w.evaluation_spacing, Range::nonNegative());
   w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
   r.rejectUnknownKeys();

@@ -83,6 +83,11 @@ struct WakeParameters {
   // this spacing (m) over the liquid in Cv, interpolated trilinearly
   // (wake/grid_interpolated_field.h).
   double evaluation_spacing = 0.0;
+  // u' is evaluated every this many steps (and at every emission event); in between, each liquid
+  // particle in Cv keeps the u' it was given (Lagrangian), particles entering Cv get none until
+  // the next evaluation. Filaments move about 1 m/s, a few mm per step against a 0.25 m core, so
+  // the field changes little between evaluations; the staleness is measured in tests/wake.
+  int evaluation_interval = 1;
 
   // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
   // the artificial dissipation term, s.

@@ -1,6 +1,7 @@
 #include "surface/csf_surface_tension.h"
 
 #include <algorithm>
+#include <vector>
 
 #include "core/simulation_state.h"
 #include "surface/normalised_divergence.h"
@@ -13,6 +14,10 @@ void computeColour(const SimulationState& state, SurfaceTensionField& field) {
   const FluidParticles& f = state.fluid;
   const CubicSplineKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
+  // V_j once per particle rather than once per pair: a division less in the pair loop.
+  std::vector<double>& volume = field.volume;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t j = 0; j < n; ++j) volume[j] = f.mass[j] / f.density[j];
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i];
@@ -21,9 +26,9 @@ void computeColour(const SimulationState& state, SurfaceTensionField& field) {
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       const double r = norm(xij);
-      const double v = f.mass[j] / f.density[j];
+      const double v = volume[j];
       c += v * W.value(r);
-      grad += W.gradient(xij, r) * v;
+      grad += xij * (v * W.derivativeOverR(r));
     }
     field.colour[i] = c;
     field.colour_gradient[i] = grad;
@@ -39,7 +44,9 @@ void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionPa
   computeColour(state, field);
   const double h = state.kernel.supportRadius();
   const double l0 = params.thresholdFor(h);
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
     const double g = norm(field.colour_gradient[i]);
     field.on_surface[i] = g > l0 ? 1 : 0;
     field.normal[i] = field.on_surface[i] ? field.colour_gradient[i] / g : Vec3{};
@@ -50,7 +57,8 @@ void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionPa
   else
     normalisedDivergence(state, field.normal, field.on_surface, field.curvature);
   const double kappa_max = params.maxCurvatureFor(h);
-  for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < count; ++i)
     field.curvature[i] =
         field.on_surface[i] ? std::clamp(-field.curvature[i], -kappa_max, kappa_max) : 0.0;
 }

@@ -18,6 +18,13 @@ void divergenceRatio(const SimulationState& state, std::span<const Vec3> field,
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
+    // Only included particles get a divergence: the surface tension stage needs it on the
+    // surface set alone, a sixth of the liquid, and the pass over every particle's neighbours
+    // was most of the stage's cost.
+    if (!all && !include[i]) {
+      out[i] = 0.0;
+      continue;
+    }
     const Vec3 xi = f.position[i], fi = field[i];
     double num = 0.0, den = 0.0;
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {

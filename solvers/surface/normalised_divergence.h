@@ -14,8 +14,9 @@ namespace wake {
 struct SimulationState;
 
 // field, include: one entry per liquid particle (field in the field's unit; include empty means
-// every particle). out: one entry per particle, in the field's unit per m; 0 where the
-// denominator vanishes (no included neighbour). Needs this step's neighbours and densities.
+// every particle). out: one entry per particle, in the field's unit per m, computed for the
+// included particles only; 0 for the others and where the denominator vanishes (no included
+// neighbour). Needs this step's neighbours and densities.
 void normalisedDivergence(const SimulationState& state, std::span<const Vec3> field,
                           std::span<const std::uint8_t> include, std::span<double> out);
 

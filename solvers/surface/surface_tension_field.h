@@ -18,12 +18,17 @@ struct SurfaceTensionField {
   std::vector<std::uint8_t> on_surface;  // 1: i in B = {i : |grad c_i| > l0}
   std::vector<double> curvature;  // kappa_i = -div n_i (Eq. 13), 1/m, clamped; 0 off the surface
 
+  std::vector<double> volume;  // V_j = m_j / rho_j, m^3 (work space of the colour pass)
+
+  // Sizes every array for n particles. The stage overwrites every entry each step, so the old
+  // values are not cleared (that was a tenth of the stage's time at 60 K particles).
   void resize(std::size_t n) {
-    colour.assign(n, 0.0);
-    colour_gradient.assign(n, {});
-    normal.assign(n, {});
-    on_surface.assign(n, 0);
-    curvature.assign(n, 0.0);
+    colour.resize(n);
+    colour_gradient.resize(n);
+    normal.resize(n);
+    on_surface.resize(n);
+    curvature.resize(n);
+    volume.resize(n);
   }
   std::size_t surfaceCount() const {
     std::size_t k = 0;

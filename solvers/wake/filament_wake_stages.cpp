@@ -17,6 +17,7 @@ struct FilamentWakeWork {
   std::shared_ptr<SeparationResult> separation = std::make_shared<SeparationResult>();
   NeighbourLists scratch;
   SuperpositionWork superposition;
+  std::vector<Vec3> saved_induced;  // last step's u', for steps that reuse it
   std::vector<Vec3> node_velocity, self_velocity;
   std::vector<std::uint8_t> wet, remove;
 };
@@ -53,8 +54,12 @@ void countFilaments(SimulationState& s) {
 void synthesise(SimulationState& s, FilamentWakeWork& work) {
   const WakeParameters& w = s.wake;
   WakeDiagnostics& d = s.wake_diagnostics;
-  if (beginWakeStep(s, *work.separation))
+  if (beginWakeStep(s, *work.separation, work.saved_induced))
     d.elements_emitted = emitFilaments(s, *work.separation, s.filaments, work.scratch);
+  if (reuseInducedVelocity(s, work.saved_induced)) {
+    countFilaments(s);
+    return;
+  }
   InducedVelocityField field;
   if (s.filaments.filamentCount() > 0)
     field = [&s, options = biotSavartOptions(w)](std::span<const Vec3> points,

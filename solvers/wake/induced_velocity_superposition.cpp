@@ -33,4 +33,17 @@ SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& regi
   return result;
 }
 
+SuperpositionResult reapplyInducedVelocity(FluidParticles& fluid, const Domain& region,
+                                           std::span<const Vec3> saved) {
+  SuperpositionResult result;
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    if (!region.contains(fluid.position[i])) continue;
+    ++result.liquid_in_region;
+    fluid.velocity[i] += saved[i];
+    fluid.induced_velocity[i] = saved[i];
+    result.max_induced_speed = std::max(result.max_induced_speed, norm(saved[i]));
+  }
+  return result;
+}
+
 }  // namespace wake

@@ -40,4 +40,10 @@ void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition 
 SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
                                        const InducedVelocityField& field, SuperpositionWork& work);
 
+// Between evaluations (WakeParameters::evaluation_interval): v_i += saved_i and
+// induced_velocity_i = saved_i for the liquid inside `region` (saved: last step's u', one entry
+// per particle, taken before removeInducedVelocity); 0 outside it.
+SuperpositionResult reapplyInducedVelocity(FluidParticles& fluid, const Domain& region,
+                                           std::span<const Vec3> saved);
+
 }  // namespace wake

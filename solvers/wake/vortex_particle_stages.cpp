@@ -19,6 +19,7 @@ struct VortexParticleWork {
   std::shared_ptr<SeparationResult> separation = std::make_shared<SeparationResult>();
   NeighbourLists scratch;
   SuperpositionWork superposition;
+  std::vector<Vec3> saved_induced;  // last step's u', for steps that reuse it
   std::vector<Vec3> velocity;
   std::vector<std::uint8_t> wet, remove;
   std::vector<Mat3> gradient;
@@ -93,8 +94,12 @@ void countParticles(SimulationState& s) {
 
 void synthesise(SimulationState& s, VortexParticleWork& work) {
   WakeDiagnostics& d = s.wake_diagnostics;
-  if (beginWakeStep(s, *work.separation))
+  if (beginWakeStep(s, *work.separation, work.saved_induced))
     d.elements_emitted = shedVortexParticles(s, *work.separation, work.scratch);
+  if (reuseInducedVelocity(s, work.saved_induced)) {
+    countParticles(s);
+    return;
+  }
   InducedVelocityField field;
   if (s.vortex_particles.size() > 0)
     field = [&s](std::span<const Vec3> points, std::span<Vec3> out) {

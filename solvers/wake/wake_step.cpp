@@ -7,8 +7,9 @@
 
 namespace wake {
 
-bool beginWakeStep(SimulationState& s, SeparationResult& separation) {
+bool beginWakeStep(SimulationState& s, SeparationResult& separation, std::vector<Vec3>& saved) {
   const WakeParameters& w = s.wake;
+  if (w.evaluation_interval > 1) saved = s.fluid.induced_velocity;
   removeInducedVelocity(s.fluid, w.superposition);
   s.wake_region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
   detectSeparation(s, w.critical_reynolds, separation);
@@ -20,6 +21,19 @@ bool beginWakeStep(SimulationState& s, SeparationResult& separation) {
   if (s.next_emission_time <= 0.0) s.next_emission_time = 1.0 / f;
   if (s.time + 1e-9 / f < s.next_emission_time) return false;
   s.next_emission_time = (std::floor(s.time * f + 1e-9) + 1.0) / f;
+  return true;
+}
+
+bool evaluatesInducedVelocity(const SimulationState& s, bool emitted) {
+  const int k = s.wake.evaluation_interval;
+  return k <= 1 || emitted || s.step % k == 0;
+}
+
+bool reuseInducedVelocity(SimulationState& s, std::span<const Vec3> saved) {
+  if (evaluatesInducedVelocity(s, s.wake_diagnostics.elements_emitted > 0)) return false;
+  const SuperpositionResult r = reapplyInducedVelocity(s.fluid, s.wake_region, saved);
+  s.wake_diagnostics.liquid_in_region = r.liquid_in_region;
+  s.wake_diagnostics.max_induced_speed = r.max_induced_speed;
   return true;
 }
 

@@ -5,6 +5,9 @@
 // at or after an event emits once).
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "core/simulation_state.h"
 #include "vortex/separation_detection.h"
 
@@ -12,6 +15,16 @@ namespace wake {
 
 // Returns true when this step emits (and advances state.next_emission_time to the next k / f).
 // Sets wake_diagnostics.separation_points and zeroes elements_emitted.
-bool beginWakeStep(SimulationState& state, SeparationResult& separation);
+// `saved` gets last step's u' (fluid.induced_velocity) before it is taken out, for steps that
+// reuse it (WakeParameters::evaluation_interval).
+bool beginWakeStep(SimulationState& state, SeparationResult& separation, std::vector<Vec3>& saved);
+
+// Whether this step evaluates u' afresh: every evaluation_interval-th step and at an emission.
+bool evaluatesInducedVelocity(const SimulationState& state, bool emitted);
+
+// On a step that does not evaluate u' afresh (after beginWakeStep and any emission, judged from
+// wake_diagnostics.elements_emitted): gives the liquid in Cv its saved u' back, sets the
+// diagnostics, and returns true. Returns false, changing nothing, on an evaluating step.
+bool reuseInducedVelocity(SimulationState& state, std::span<const Vec3> saved);
 
 }  // namespace wake
