@@ -87,8 +87,8 @@ struct SimulationState {
   FilamentSet filaments;             // alive filaments, nodes in m
   VortexParticles vortex_particles;  // alive vortex particles (vortex particle variant)
   double next_emission_time = 0.0;   // s, time of the next emission event (k / f)
-  Domain wake_region;                // Cv of the current step (m); empty box without obstacles
-  WakeDiagnostics wake_diagnostics;  // what the wake stages did in the last step
+  Domain wake_region{{1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}};  // Cv of this step (m); empty: min > max
+  WakeDiagnostics wake_diagnostics;              // what the wake stages did in the last step
   std::vector<std::uint32_t> separation_points;  // boundary slots with Re_i > Re0, last step
 
   int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps

@@ -238,6 +238,79 @@ read the property again afterwards; a view taken before must not be used.)");
       "boundary_volume",
       [](const py::object& s) { return scalarView(stateOf(s).boundary.volume, s); },
       "(B,) float64, m^3");
+  c.def_property_readonly(
+      "induced_velocities",
+      [](const py::object& s) { return vectorView(stateOf(s).fluid.induced_velocity, s); },
+      "(N, 3) float64, m/s: the part of `velocities` the wake synthesis added (Eq. 9's u')");
+
+  // Wake elements change size every step, so these return copies, not views.
+  c.def(
+      "wake_diagnostics",
+      [](const py::object& s) {
+        const WakeDiagnostics& d = stateOf(s).wake_diagnostics;
+        py::dict out;
+        out["separation_points"] = d.separation_points;
+        out["elements_emitted"] = d.elements_emitted;
+        out["filaments_alive"] = d.filaments_alive;
+        out["filament_nodes"] = d.filament_nodes;
+        out["vortex_particles"] = d.vortex_particles;
+        out["liquid_in_region"] = d.liquid_in_region;
+        out["surface_particles"] = d.surface_particles;
+        out["total_circulation"] = d.total_circulation;
+        out["max_induced_speed"] = d.max_induced_speed;
+        return out;
+      },
+      "What the wake and surface tension stages did in the last step (the output's step columns).");
+  c.def(
+      "wake_region",
+      [](const py::object& s) {
+        const Domain& r = stateOf(s).wake_region;
+        return py::make_tuple(py::make_tuple(r.min.x, r.min.y, r.min.z),
+                              py::make_tuple(r.max.x, r.max.y, r.max.z));
+      },
+      "Cv of the last step as ((xmin, ymin, zmin), (xmax, ymax, zmax)) in m; min > max when the "
+      "variant has no wake stage or the scene no obstacle.");
+  c.def(
+      "filaments",
+      [](const py::object& s) {
+        const FilamentSet& f = stateOf(s).filaments;
+        std::vector<Vec3> nodes(f.nodes().begin(), f.nodes().end());
+        std::vector<std::uint8_t> enabled(f.segmentEnabled().begin(), f.segmentEnabled().end());
+        std::vector<std::uint64_t> first, count;
+        std::vector<double> circulation, core;
+        for (const Filament& fil : f.filaments()) {
+          first.push_back(fil.first_node);
+          count.push_back(fil.node_count);
+          circulation.push_back(fil.circulation);
+          core.push_back(fil.core_radius);
+        }
+        py::dict out;
+        out["nodes"] = py::array_t<double>({static_cast<py::ssize_t>(nodes.size()), py::ssize_t{3}},
+                                           &nodes.data()->x);
+        out["segment_enabled"] = py::array_t<std::uint8_t>(enabled.size(), enabled.data());
+        out["first"] = py::array_t<std::uint64_t>(first.size(), first.data());
+        out["count"] = py::array_t<std::uint64_t>(count.size(), count.data());
+        out["circulation"] = py::array_t<double>(circulation.size(), circulation.data());
+        out["core_radius"] = py::array_t<double>(core.size(), core.data());
+        return out;
+      },
+      "Copies of the alive filaments, the output's `filaments` group: nodes (M, 3) m, "
+      "segment_enabled (M,), first, count, circulation (m^2/s), core_radius (m) per filament.");
+  c.def(
+      "vortex_particles",
+      [](const py::object& s) {
+        const VortexParticles& v = stateOf(s).vortex_particles;
+        const auto n = static_cast<py::ssize_t>(v.size());
+        py::dict out;
+        out["positions"] = py::array_t<double>({n, py::ssize_t{3}},
+                                               v.position.empty() ? nullptr : &v.position[0].x);
+        out["vorticity"] =
+            py::array_t<double>({n, py::ssize_t{3}}, v.omega.empty() ? nullptr : &v.omega[0].x);
+        out["volume"] = py::array_t<double>(v.volume.size(), v.volume.data());
+        return out;
+      },
+      "Copies of the alive vortex particles: positions (P, 3) m, vorticity (P, 3) 1/s, "
+      "volume (P,) m^3.");
 }
 
 }  // namespace wake::python

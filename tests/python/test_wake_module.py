@@ -225,3 +225,46 @@ def test_induced_velocity_rejects_bad_input():
         wake.induced_velocity(np.zeros((4, 3)), nodes, good, method="simpson")
     with pytest.raises(TypeError):
         wake.induced_velocity("not an array", nodes, good)
+
+
+def _cylinder(variant, critical_reynolds=500.0):
+    doc = json.loads((SCENES / "cylinder_static_quick.json").read_text())
+    doc["wake"] = {"critical_reynolds": critical_reynolds}
+    return wake.Simulation(doc, variant=variant, threads=2)
+
+
+def test_filaments_and_diagnostics_after_the_first_emission():
+    sim = _cylinder("filament")
+    while sim.time < 0.25:  # the first event is at 1/f = 0.2 s
+        sim.step()
+    d = sim.wake_diagnostics()
+    f = sim.filaments()
+    assert d["filaments_alive"] == len(f["count"]) > 0
+    assert d["filament_nodes"] == f["nodes"].shape[0] == int(f["count"].sum())
+    assert f["nodes"].shape[1] == 3 and f["segment_enabled"].shape == (f["nodes"].shape[0],)
+    np.testing.assert_allclose(d["total_circulation"], f["circulation"].sum(), rtol=1e-12)
+    assert (f["circulation"] > 0).all() and (f["core_radius"] > 0).all()
+    lo, hi = (np.array(v) for v in sim.wake_region())
+    for first, count in zip(f["first"], f["count"]):
+        centroid = f["nodes"][first:first + count].mean(axis=0)
+        assert (centroid >= lo).all() and (centroid <= hi).all()
+    u = sim.induced_velocities
+    assert u.shape == (sim.liquid_count, 3)
+    inside = ((sim.positions >= lo) & (sim.positions <= hi)).all(axis=1)
+    assert np.abs(u[~inside]).max() == 0.0 and np.abs(u[inside]).max() > 0.0
+    np.testing.assert_allclose(np.linalg.norm(u, axis=1).max(), d["max_induced_speed"], rtol=1e-12)
+
+
+def test_vortex_particles_and_plain_wcsph_have_no_filaments():
+    sim = _cylinder("vortex_particle")
+    while sim.time < 0.25:
+        sim.step()
+    v = sim.vortex_particles()
+    assert v["positions"].shape == (sim.wake_diagnostics()["vortex_particles"], 3) != (0, 3)
+    assert v["vorticity"].shape == v["positions"].shape and (v["volume"] > 0).all()
+    assert len(sim.filaments()["count"]) == 0
+    plain = _cylinder("wcsph")
+    plain.step(3)
+    assert plain.wake_diagnostics()["separation_points"] == 0
+    lo, hi = plain.wake_region()
+    assert lo[0] > hi[0]  # no wake stage: empty box
