@@ -2,7 +2,7 @@
 # The default experiment, small enough for a laptop: the quick versions of the paper's three
 # scenes (static cylinder, bunny, moving cylinder) with every registered variant, 2 simulated
 # seconds each on 2 threads, then the timing tables (Table 1 beside the paper's, all runs) and
-# figures (Figures 4-7, step times, last frames) in results/default/.
+# figures (Figures 4-7, wake metrics per variant, step times, last frames) in results/default/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WAKE_BUILD_DIR:-$root/build}
@@ -24,9 +24,13 @@ $py "$root/analysis/plot_step_times.py" "${runs[@]}" --png "$out/step_times.png"
 $py "$root/paper_figures/fig4_static_cylinder.py" --results "$out" --out "$out/fig4_static_cylinder.png"
 $py "$root/paper_figures/fig5_bunny.py" --results "$out" --out "$out/fig5_bunny.png"
 $py "$root/paper_figures/fig6_moving_cylinder.py" --results "$out" --out "$out/fig6_moving_cylinder.png"
+for scene in cylinder_static_quick bunny_quick cylinder_moving_quick; do
+  $py "$root/analysis/wake_summary.py" "$out" --scene "$scene" --out "$out/wake_summary_$scene" >/dev/null
+done
 for h5 in "${runs[@]}"; do
   $py "$root/analysis/plot_frame.py" "$h5" --frame -1 --png "${h5%.h5}_last_frame.png"
 done
 echo "run_default: results in $out: table1.md/.csv/.tex (bunny, beside the paper), timings.md/.csv/.tex"
 echo "  (every run), fig4_static_cylinder.png, fig5_bunny.png, fig6_moving_cylinder.png,"
-echo "  fig7_quick.png, step_times.png, *_last_frame.png, *.h5 + *.xmf"
+echo "  fig7_quick.png, wake_summary_<scene>.md/.csv/.tex/.png (wake metrics in Cv per variant),"
+echo "  step_times.png, *_last_frame.png, *.h5 + *.xmf"

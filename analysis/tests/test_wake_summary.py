@@ -1,0 +1,69 @@
+"""The wake summary of a results folder: every variant's row is the second-half mean of the same
+per-frame metrics computed directly (wake_metrics, surface_metrics), in the frame's own Cv."""
+import sys
+from pathlib import Path
+
+import matplotlib.image as mpimg
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import wake_summary as ws  # noqa: E402
+from surface_metrics import frame_region, surface_stats  # noqa: E402
+from synthetic_runs import write_scene_run  # noqa: E402
+from wake_metrics import vorticity, in_box  # noqa: E402
+from wake_results import read_run  # noqa: E402
+
+VARIANTS = ("wcsph", "vortex_particle", "filament", "filament_st")
+
+
+def _results(tmp_path, frames=4):
+    for v in VARIANTS:
+        write_scene_run(tmp_path / f"cylinder_static_quick_{v}.h5", v, frames=frames)
+    return tmp_path
+
+
+def test_rows_equal_direct_metrics_of_the_late_frames(tmp_path):
+    results = _results(tmp_path)
+    out = tmp_path / "summary"
+    md = ws.summarise(results, "cylinder_static_quick", out)
+    assert all(v in md for v in VARIANTS)
+    run = read_run(results / "cylinder_static_quick_filament.h5")
+    p = run.parameters
+    h, s, rho0 = p["discretisation"]["support_radius"], p["discretisation"]["spacing"], p["fluid"]["rest_density"]
+    frames = [run.frame(k) for k in range(len(run.frame_names))]
+    t_end = max(f["time"] for f in frames)
+    late = [f for f in frames if f["time"] >= 0.5 * t_end]
+    ens, curv = [], []
+    for f in late:
+        lo, hi = frame_region(f)
+        vol = rho0 * s**3 / f["density"]
+        w = np.linalg.norm(vorticity(f["positions"], f["velocities"], vol, h), axis=1)
+        sel = in_box(f["positions"], lo, hi)
+        ens.append(0.5 * np.sum(vol[sel] * w[sel] ** 2))
+        curv.append(surface_stats(f, p, (lo, hi))["mean_abs_curvature"])
+    row = next(r for r in (out.with_suffix(".csv")).read_text().splitlines() if r.startswith("filament,"))
+    cells = row.split(",")
+    assert int(cells[1]) == len(late)
+    np.testing.assert_allclose(float(cells[2]), np.mean(ens), rtol=1e-12)
+    np.testing.assert_allclose(float(cells[7]), np.mean(curv), rtol=1e-12)
+    assert float(cells[5]) == 3.0  # filaments alive in the synthetic step table
+    vp = next(r for r in (out.with_suffix(".csv")).read_text().splitlines() if r.startswith("vortex_particle,"))
+    assert float(vp.split(",")[5]) == 40.0
+    img = mpimg.imread(out.with_suffix(".png"))
+    assert img.shape[0] > 400 and img.std() > 0.01
+
+
+def test_ring_coherence_axis_follows_the_flow(tmp_path):
+    rows = ws.run_series(write_scene_run(tmp_path / "r.h5", "filament", frames=2))
+    assert len(rows) == 2
+    assert all(0.0 <= r["ring_coherence"] <= 1.0 for r in rows)
+
+
+def test_missing_runs_fail_with_a_clear_message(tmp_path):
+    try:
+        ws.summarise(tmp_path, "cylinder_static_quick", tmp_path / "x")
+    except SystemExit as e:
+        assert "no cylinder_static_quick_<variant>.h5" in str(e)
+    else:
+        raise AssertionError("expected SystemExit")

@@ -1,0 +1,138 @@
+"""The wake of every variant of one scene in numbers, computed the same way for each: per frame,
+inside that frame's wake formation region Cv (the runner writes it for every variant),
+
+- enstrophy (1/2 sum V |omega|^2) and mean |omega| of the liquid (corrected SPH vorticity,
+  analysis/wake_metrics.py);
+- ring coherence |sum omega . e_theta| / sum |omega| about the wake axis (through the centre of
+  Cv's cross-section at the liquid's mid-depth, along v0), over r <= half Cv's width;
+- wake elements alive (filaments or vortex particles, from the step table);
+- free-surface particles in Cv and their mean and 95th-percentile |kappa| (analysis/surface_metrics.py).
+
+The table averages the frames of the second half of each run (the first half is the wake
+forming); the figure shows every frame.
+
+    /usr/bin/python3 analysis/wake_summary.py RESULTS_DIR --scene cylinder_static_quick \\
+        --out RESULTS_DIR/wake_summary_cylinder_static_quick
+
+writes OUT.md, OUT.csv, OUT.tex and OUT.png. Runs are RESULTS_DIR/<scene>_<variant>.h5.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import save_figure  # noqa: E402
+from surface_metrics import frame_region, surface_stats  # noqa: E402
+from table_writer import write_tables  # noqa: E402
+from wake_metrics import frame_metrics, in_box  # noqa: E402
+from wake_results import read_run  # noqa: E402
+
+VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st")
+METRICS = ("enstrophy", "mean_abs_vorticity", "ring_coherence", "elements_alive",
+           "surface_count", "mean_abs_curvature", "p95_abs_curvature")
+HEADERS = ("variant", "frames", "enstrophy m^3/s^2", "mean abs omega 1/s", "ring coherence",
+           "elements alive", "surface particles", "mean abs kappa 1/m", "p95 abs kappa 1/m")
+
+
+def flow_direction(parameters: dict) -> np.ndarray:
+    if "channel" in parameters:
+        return np.array([1.0, 0.0, 0.0])
+    v = np.asarray(parameters.get("flow_velocity", [1.0, 0.0, 0.0]), float)
+    return v / np.linalg.norm(v)
+
+
+def run_series(path) -> list[dict]:
+    """One row per frame that has a wake region: the metrics of the module docstring."""
+    run = read_run(path)
+    p = run.parameters
+    h = p["discretisation"]["support_radius"]
+    s = p["discretisation"]["spacing"]
+    rho0 = p["fluid"]["rest_density"]
+    axis = flow_direction(p)
+    steps = run.steps
+    alive = steps.get("filaments_alive", 0 * steps["step"]) + steps.get("vortex_particles", 0 * steps["step"])
+    rows = []
+    for k in range(len(run.frame_names)):
+        fr = run.frame(k)
+        region = frame_region(fr)
+        if region is None:
+            continue
+        lo, hi = region
+        x = np.asarray(fr["positions"], float)
+        inside = in_box(x, lo, hi)
+        if not inside.any():
+            continue
+        centre = 0.5 * (lo + hi)
+        centre[2] = float(np.median(x[inside, 2]))
+        width = 0.5 * float(np.max((hi - lo)[np.abs(axis) < 0.5]))
+        row = frame_metrics(fr, h, rho0, rho0 * s**3, (lo, hi), centre, axis, (0.0, width))
+        row.update(surface_stats(fr, p, region))
+        at = np.searchsorted(steps["step"], fr.get("step", 0))
+        row["elements_alive"] = float(alive[min(at, len(alive) - 1)]) if len(alive) else 0.0
+        rows.append(row)
+    return rows
+
+
+def second_half_means(rows: list[dict]) -> dict:
+    """Means of METRICS over the frames at t >= half the last frame's time (NaNs skipped)."""
+    t_end = max(r["time"] for r in rows)
+    late = [r for r in rows if r["time"] >= 0.5 * t_end]
+    out = {"frames": len(late)}
+    for m in METRICS:
+        v = np.array([r[m] for r in late], float)
+        out[m] = float(np.nanmean(v)) if np.isfinite(v).any() else float("nan")
+    return out
+
+
+def runs_of(results: Path, scene: str) -> dict:
+    found = {v: results / f"{scene}_{v}.h5" for v in VARIANT_ORDER}
+    return {v: p for v, p in found.items() if p.exists()}
+
+
+def summarise(results, scene, out) -> str:
+    results, out = Path(results), Path(out)
+    runs = runs_of(results, scene)
+    if not runs:
+        raise SystemExit(f"wake_summary: no {scene}_<variant>.h5 in {results}")
+    series = {v: run_series(p) for v, p in runs.items()}
+    series = {v: r for v, r in series.items() if r}
+    if not series:
+        raise SystemExit(f"wake_summary: the {scene} runs have no frame with a wake region")
+    table = []
+    for v, rows in series.items():
+        m = second_half_means(rows)
+        table.append([v, m["frames"]] + [m[k] for k in METRICS])
+    md = write_tables(HEADERS, table, out)
+
+    fig, axes = plt.subplots(2, 4, figsize=(16, 7))
+    for ax, m, label in zip(axes.flat, METRICS, HEADERS[2:]):
+        for v, rows in series.items():
+            ax.plot([r["time"] for r in rows], [r[m] for r in rows], label=v)
+        ax.set_xlabel("t (s)")
+        ax.set_title(label)
+    axes.flat[0].legend(fontsize=8)
+    axes.flat[-1].axis("off")
+    fig.suptitle(f"wake metrics in Cv - {scene}")
+    save_figure(fig, out.with_suffix(".png"))
+    return md
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("results", type=Path)
+    ap.add_argument("--scene", required=True)
+    ap.add_argument("--out", type=Path, required=True, help="prefix of the .md/.csv/.tex/.png files")
+    a = ap.parse_args(argv)
+    print(summarise(a.results, a.scene, a.out))
+
+
+if __name__ == "__main__":
+    main()
