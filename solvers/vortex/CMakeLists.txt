@@ -2,6 +2,7 @@
 # self-induced advection, and separation detection (Eq. 4).
 add_library(wake_vortex STATIC
   biot_savart.cpp
+  vortex_tree.cpp
   vortex_ring.cpp
   self_induction.cpp
   separation_detection.cpp

@@ -29,12 +29,16 @@ std::string_view toString(BiotSavartMethod method);
 struct BiotSavartOptions {
   BiotSavartMethod method = BiotSavartMethod::kMidpoint;
   int threads = 0;  // OpenMP threads; 0 uses the OpenMP default (OMP_NUM_THREADS)
+  // Barnes-Hut opening angle theta in [0, 1): 0 sums every segment directly; > 0 expands the
+  // far field of clusters of segments to second order (vortex_tree.h), with an error of
+  // O(theta^3) of each cluster's contribution, measured in tests/vortex/vortex_tree_test.cpp.
+  double opening_angle = 0.0;
 };
 
 // Writes into velocities[i] (m/s) the velocity induced at points[i] (m) by all enabled segments
 // of `filaments`; both spans hold M entries (3 x M column-major). Overwrites, does not add.
 // The result does not depend on the thread count (each point's sum runs in segment order).
-// Cost: M x (enabled segments) pair interactions; threads are used only from about 1e6 pairs
+// Direct cost: M x (enabled segments) pair interactions; threads are used only from about 1e6 pairs
 // per thread, below which starting them costs more than they save.
 void inducedVelocity(const FilamentSet& filaments, std::span<const Vec3> points,
                      std::span<Vec3> velocities, const BiotSavartOptions& options = {});

@@ -1,13 +1,65 @@
 #include "vortex/separation_detection.h"
 
+#include <algorithm>
+#include <span>
 #include <stdexcept>
 
 #include "core/simulation_state.h"
 
 namespace wake {
+namespace {
 
-void detectSeparation(const SimulationState& state, double critical_reynolds,
-                      SeparationResult& out) {
+// The liquid within h of each obstacle particle, read off the liquid's boundary neighbour lists
+// (the "boundary neighbourhoods" stage found the same pairs from the other side) instead of
+// querying the liquid grid again: a transposition restricted to the liquid inside the obstacles'
+// bounding box grown by h costs about a tenth of the query (measured on the paper bunny). Each
+// obstacle particle's neighbours come out in ascending liquid index. Returns false, leaving
+// `out` alone, when those lists are not usable: not one per liquid particle, or found with
+// another radius than the liquid grid's. The caller vouches that they are current.
+bool transposeBoundaryLists(const SimulationState& state, std::span<const std::uint32_t> obstacle,
+                            NeighbourLists& out) {
+  const FluidParticles& f = state.fluid;
+  const BoundaryParticles& b = state.boundary;
+  const NeighbourLists& lists = state.boundary_neighbours;
+  if (lists.queryCount() != f.size() || lists.queryCount() == 0 ||
+      state.boundary_grid.radius() != state.fluid_grid.radius())
+    return false;
+  std::vector<std::int64_t> slot(b.size(), -1);
+  Vec3 lo = b.position[obstacle.empty() ? 0 : obstacle[0]], hi = lo;
+  for (std::size_t q = 0; q < obstacle.size(); ++q) {
+    const Vec3& x = b.position[obstacle[q]];
+    slot[obstacle[q]] = static_cast<std::int64_t>(q);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], x[a]);
+      hi[a] = std::max(hi[a], x[a]);
+    }
+  }
+  const double r = state.fluid_grid.radius();
+  const auto near = [&](const Vec3& x) {
+    for (int a = 0; a < 3; ++a)
+      if (x[a] < lo[a] - r || x[a] > hi[a] + r) return false;
+    return true;
+  };
+  std::vector<std::uint32_t> candidates;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (near(f.position[i])) candidates.push_back(static_cast<std::uint32_t>(i));
+  out.offsets.assign(obstacle.size() + 1, 0);
+  for (const std::uint32_t i : candidates)
+    for (const std::uint32_t k : lists.of(i))
+      if (slot[k] >= 0) ++out.offsets[static_cast<std::size_t>(slot[k]) + 1];
+  for (std::size_t q = 0; q < obstacle.size(); ++q) out.offsets[q + 1] += out.offsets[q];
+  out.indices.resize(out.offsets.back());
+  std::vector<std::uint32_t> fill(out.offsets.begin(), out.offsets.end() - 1);
+  for (const std::uint32_t i : candidates)
+    for (const std::uint32_t k : lists.of(i))
+      if (slot[k] >= 0) out.indices[fill[static_cast<std::size_t>(slot[k])]++] = i;
+  return true;
+}
+
+}  // namespace
+
+void detectSeparation(const SimulationState& state, double critical_reynolds, SeparationResult& out,
+                      bool boundary_lists_current) {
   const BoundaryParticles& b = state.boundary;
   const FluidParticles& f = state.fluid;
   if (state.fluid_grid.pointCount() != f.size())
@@ -20,13 +72,13 @@ void detectSeparation(const SimulationState& state, double critical_reynolds,
   out.points.clear();
 
   std::vector<std::uint32_t> obstacle;
-  std::vector<Vec3> queries;
   for (std::size_t k = 0; k < nb; ++k)
-    if (b.body[k] != 0) {
-      obstacle.push_back(static_cast<std::uint32_t>(k));
-      queries.push_back(b.position[k]);
-    }
-  state.fluid_grid.query(queries, out.neighbours);
+    if (b.body[k] != 0) obstacle.push_back(static_cast<std::uint32_t>(k));
+  if (!boundary_lists_current || !transposeBoundaryLists(state, obstacle, out.neighbours)) {
+    std::vector<Vec3> queries;
+    for (const std::uint32_t k : obstacle) queries.push_back(b.position[k]);
+    state.fluid_grid.query(queries, out.neighbours);
+  }
 
   const double mu = state.sph.dynamic_viscosity;
   for (std::size_t q = 0; q < obstacle.size(); ++q) {

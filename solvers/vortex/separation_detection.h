@@ -28,7 +28,12 @@ struct SeparationResult {
 // Fills `out` for the current state. Needs state.fluid_grid built over the current liquid
 // positions (true between the "neighbour search" stage and integration); throws
 // std::logic_error when the grid's point count differs from the liquid count.
-void detectSeparation(const SimulationState& state, double critical_reynolds,
-                      SeparationResult& out);
+// boundary_lists_current: the caller guarantees that state.boundary_neighbours was found for the
+// current liquid positions (true in a pipeline after the "boundary neighbourhoods" stage and
+// before integration); the obstacle particles' liquid neighbours are then read from those lists
+// (transposed) instead of querying the grid again, a tenth of the cost. Both give the same pairs
+// (tests/vortex/separation_scene_test.cpp); the sums run in another order (round-off only).
+void detectSeparation(const SimulationState& state, double critical_reynolds, SeparationResult& out,
+                      bool boundary_lists_current = false);
 
 }  // namespace wake

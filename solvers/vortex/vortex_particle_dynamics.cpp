@@ -1,5 +1,8 @@
 #include "vortex/vortex_particle_dynamics.h"
 
+#include "vortex/element_tiles.h"
+#include "vortex/vortex_tree.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -11,46 +14,19 @@
 namespace wake {
 namespace {
 
-// Points are processed in tiles copied to structure-of-arrays form with the point loop innermost,
-// so each particle's constants are broadcast once and the loop vectorises (as in biot_savart.cpp).
-constexpr std::size_t kTile = 128;
+using detail::PackedSegment;
+using Tile = detail::PointTile<128>;
 
-struct Tile {
-  alignas(64) std::array<double, kTile> px, py, pz, ux, uy, uz;
-};
-
-// One particle with its strength folded in: w = V_p omega_p / (4 pi), m^4/s.
-struct PackedParticle {
-  double x, y, z, wx, wy, wz;
-};
-
-std::vector<PackedParticle> packParticles(const VortexParticles& vp) {
-  std::vector<PackedParticle> out(vp.size());
+// A blob as a midpoint-rule element with its strength folded into t: t = V_p omega_p / (4 pi),
+// coef = 1 (element_tiles.h), so the direct and the tree summation serve both element kinds.
+std::vector<PackedSegment> packParticles(const VortexParticles& vp, double delta2) {
+  std::vector<PackedSegment> out(vp.size());
   const double inv4pi = 1.0 / (4.0 * std::numbers::pi);
   for (std::size_t p = 0; p < vp.size(); ++p) {
     const Vec3 w = (vp.volume[p] * inv4pi) * vp.omega[p];
-    out[p] = {vp.position[p].x, vp.position[p].y, vp.position[p].z, w.x, w.y, w.z};
+    out[p] = {vp.position[p].x, vp.position[p].y, vp.position[p].z, w.x, w.y, w.z, 1.0, delta2};
   }
   return out;
-}
-
-// w x r / (|r|^2 + delta^2)^(3/2), r = x_k - x_p, summed in particle order for every lane.
-void blobTile(std::span<const PackedParticle> particles, double delta2, Tile& tile) {
-  tile.ux.fill(0.0);
-  tile.uy.fill(0.0);
-  tile.uz.fill(0.0);
-  for (const PackedParticle& s : particles) {
-    const double ax = s.x, ay = s.y, az = s.z, wx = s.wx, wy = s.wy, wz = s.wz;
-#pragma omp simd
-    for (std::size_t i = 0; i < kTile; ++i) {
-      const double rx = tile.px[i] - ax, ry = tile.py[i] - ay, rz = tile.pz[i] - az;
-      const double d2 = rx * rx + ry * ry + rz * rz + delta2;
-      const double f = 1.0 / (d2 * std::sqrt(d2));
-      tile.ux[i] += f * (wy * rz - wz * ry);
-      tile.uy[i] += f * (wz * rx - wx * rz);
-      tile.uz[i] += f * (wx * ry - wy * rx);
-    }
-  }
 }
 
 // A thread gets at least this many pair interactions (about 1 ms); below it, starting threads
@@ -71,17 +47,20 @@ bool isFinite(const Mat3& m) {
 }  // namespace
 
 void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
-                         double delta, std::span<Vec3> out, int threads) {
+                         double delta, std::span<Vec3> out, int threads, double opening_angle) {
   if (out.size() != points.size()) {
     throw std::invalid_argument("blobInducedVelocity: points and out differ in size");
   }
   if (!(delta > 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("blobInducedVelocity: delta must be positive and finite");
   }
-  const std::vector<PackedParticle> packed = packParticles(particles);
-  const double delta2 = delta * delta;
+  const std::vector<PackedSegment> packed = packParticles(particles, delta * delta);
+  if (opening_angle > 0.0) {
+    detail::treeSummation(packed, points, out, {false, opening_angle, threads});
+    return;
+  }
   const std::size_t n = points.size();
-  const std::size_t tiles = (n + kTile - 1) / kTile;
+  const std::size_t tiles = (n + Tile::kSize - 1) / Tile::kSize;
   const auto tile_count = static_cast<std::ptrdiff_t>(tiles);
   const int team = threadsFor(n * packed.size(), tiles, threads);
 
@@ -90,17 +69,18 @@ void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3>
     Tile tile;
 #pragma omp for schedule(static)
     for (std::ptrdiff_t t = 0; t < tile_count; ++t) {
-      const std::size_t begin = static_cast<std::size_t>(t) * kTile;
-      const std::size_t count = std::min(kTile, n - begin);
+      const std::size_t begin = static_cast<std::size_t>(t) * Tile::kSize;
+      const std::size_t count = std::min(Tile::kSize, n - begin);
       // A partial last tile is padded with its last point so every point takes the same
       // (vectorised) path; the padded lanes' results are discarded.
-      for (std::size_t i = 0; i < kTile; ++i) {
+      for (std::size_t i = 0; i < Tile::kSize; ++i) {
         const Vec3& p = points[begin + std::min(i, count - 1)];
         tile.px[i] = p.x;
         tile.py[i] = p.y;
         tile.pz[i] = p.z;
       }
-      blobTile(packed, delta2, tile);
+      tile.clearSums();
+      detail::addMidpoint(packed, tile);
       for (std::size_t i = 0; i < count; ++i) out[begin + i] = {tile.ux[i], tile.uy[i], tile.uz[i]};
     }
   }

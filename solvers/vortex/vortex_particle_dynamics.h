@@ -21,10 +21,12 @@ namespace wake {
 //   u'(x_k) = 1/(4 pi) sum_p V_p omega_p x (x_k - x_p) / (|x_k - x_p|^2 + delta^2)^(3/2).
 // points: M positions (m); out: M velocities (m/s), overwritten; delta in m (> 0, finite).
 // Each point's sum runs in particle order, so the result is bit-identical for any thread count;
-// threads (0: OpenMP default) are used only from about 1e6 pairs per thread.
+// threads (0: OpenMP default) are used only from about 1e6 pairs per thread. opening_angle > 0
+// (< 1) sums the far field by a Barnes-Hut tree instead (vortex_tree.h; also thread-independent).
 // Throws std::invalid_argument if out.size() != points.size() or delta is not positive.
 void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
-                         double delta, std::span<Vec3> out, int threads = 0);
+                         double delta, std::span<Vec3> out, int threads = 0,
+                         double opening_angle = 0.0);
 
 // Artificial dissipation: omega_p *= 2^(-dt / half_life), the exact solution of
 // d omega/dt = -(ln 2 / half_life) omega over dt, so any step sequence summing to half_life halves

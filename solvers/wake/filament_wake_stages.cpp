@@ -40,7 +40,8 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
 namespace {
 
 BiotSavartOptions biotSavartOptions(const WakeParameters& w) {
-  return {w.exact_segment ? BiotSavartMethod::kExactSegment : BiotSavartMethod::kMidpoint, 0};
+  return {w.exact_segment ? BiotSavartMethod::kExactSegment : BiotSavartMethod::kMidpoint, 0,
+          w.opening_angle};
 }
 
 void countFilaments(SimulationState& s) {

@@ -103,7 +103,8 @@ void synthesise(SimulationState& s, VortexParticleWork& work) {
   InducedVelocityField field;
   if (s.vortex_particles.size() > 0)
     field = [&s](std::span<const Vec3> points, std::span<Vec3> out) {
-      blobInducedVelocity(s.vortex_particles, points, s.wake.core_radius, out);
+      blobInducedVelocity(s.vortex_particles, points, s.wake.core_radius, out, 0,
+                          s.wake.opening_angle);
     };
   if (field && s.wake.evaluation_spacing > 0.0)
     field = gridInterpolated(std::move(field), s.wake.evaluation_spacing);

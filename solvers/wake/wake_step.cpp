@@ -12,7 +12,8 @@ bool beginWakeStep(SimulationState& s, SeparationResult& separation, std::vector
   if (w.evaluation_interval > 1) saved = s.fluid.induced_velocity;
   removeInducedVelocity(s.fluid, w.superposition);
   s.wake_region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
-  detectSeparation(s, w.critical_reynolds, separation);
+  // The wake stages run after "boundary neighbourhoods" and before integration.
+  detectSeparation(s, w.critical_reynolds, separation, /*boundary_lists_current=*/true);
   s.wake_diagnostics.separation_points = separation.points.size();
   s.separation_points = separation.points;
   s.wake_diagnostics.elements_emitted = 0;

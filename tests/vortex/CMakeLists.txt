@@ -1,5 +1,5 @@
 wake_add_gtest(vortex_tests
-  SOURCES filament_set_test.cpp biot_savart_test.cpp self_induction_test.cpp
+  SOURCES filament_set_test.cpp biot_savart_test.cpp vortex_tree_test.cpp self_induction_test.cpp
           separation_detection_test.cpp
   LIBS wake_vortex)
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "../runner/scene_paths.h"
 #include "runner/scene_config.h"
@@ -21,6 +22,39 @@
 
 namespace wake {
 namespace {
+
+// The obstacle particles' liquid neighbours read off the liquid's boundary lists (the pipeline's
+// fast path) are the pairs a fresh grid query finds; Re_i agrees to round-off.
+TEST(SeparationOnCylinder, TransposedBoundaryListsGiveTheQueriedPairs) {
+  const SceneConfig scene = loadSceneFile(test::scenePath("cylinder_static_quick"));
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
+  while (sim.state().time < 0.5) sim.step();
+  SimulationState& s = sim.state();
+  s.fluid_grid.build(s.fluid.position);
+  s.boundary_grid.query(s.fluid.position, s.boundary_neighbours);
+  SeparationResult queried, transposed;
+  detectSeparation(s, 500.0, queried, false);
+  detectSeparation(s, 500.0, transposed, true);
+  ASSERT_EQ(queried.neighbours.queryCount(), transposed.neighbours.queryCount());
+  std::size_t pairs = 0;
+  for (std::size_t q = 0; q < queried.neighbours.queryCount(); ++q) {
+    const auto a = queried.neighbours.of(q), b = transposed.neighbours.of(q);
+    std::vector<std::uint32_t> sa(a.begin(), a.end()), sb(b.begin(), b.end());
+    std::sort(sa.begin(), sa.end());
+    ASSERT_EQ(sa, sb) << "obstacle particle " << q;
+    pairs += sa.size();
+  }
+  EXPECT_GT(pairs, 1000u);
+  EXPECT_EQ(queried.liquid_count, transposed.liquid_count);
+  for (std::size_t k = 0; k < queried.reynolds.size(); ++k)
+    EXPECT_NEAR(transposed.reynolds[k], queried.reynolds[k], 1e-12 * (1.0 + queried.reynolds[k]));
+  EXPECT_FALSE(queried.points.empty());
+  // A state whose boundary lists are missing falls back to the query.
+  s.boundary_neighbours = NeighbourLists{};
+  SeparationResult fallback;
+  detectSeparation(s, 500.0, fallback, true);
+  EXPECT_EQ(fallback.liquid_count, queried.liquid_count);
+}
 
 TEST(SeparationOnCylinder, AngleHistogramAfterOneSecond) {
   const SceneConfig scene = loadSceneFile(test::scenePath("cylinder_static_quick"));

@@ -1,0 +1,334 @@
+#include "vortex/vortex_tree.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "core/morton.h"
+
+namespace wake::detail {
+namespace {
+
+// Leaves hold at most this many elements: small enough that a near leaf costs little more than
+// the cell expansion it replaces (a multipole term costs about four direct terms), large enough
+// to keep the tree shallow.
+constexpr std::size_t kLeafSize = 16;
+constexpr std::size_t kTargetTile = 64;
+using Tile = PointTile<kTargetTile>;
+
+// Expansion coefficients of one cell, pre-scaled for the evaluation (see addMultipole).
+struct CellExpansion {
+  double cx = 0, cy = 0, cz = 0;   // expansion centre c, m
+  double delta2 = 0;               // |alpha|-weighted mean delta^2 of the cell's elements, m^2
+  std::array<double, 3> m0{};      // sum alpha
+  std::array<double, 9> m1x3{};    // 3 M1[k][b], row-major
+  std::array<double, 3> trx15{};   // -1.5 tr_k, tr_k = sum_b M2[k][b][b]
+  std::array<double, 18> m2x75{};  // 7.5 M2[k][(bc)], bc in xx, xy, xz, yy, yz, zz; off-diagonal
+                                   // entries doubled so that Q_k is one dot product
+  std::array<double, 3> m1a{};     // -eps_ika M1[k][a]
+  std::array<double, 9> nx3{};     // -3 N[i][c], N[i][c] = eps_ika M2[k][a][c]
+};
+
+struct Cell {
+  std::uint32_t begin = 0, end = 0;  // element range in the tree's order
+  std::int32_t child[2] = {-1, -1};  // -1 for a leaf
+  double radius = 0;                 // r_c, m
+  CellExpansion e;
+};
+
+Vec3 centreOf(const PackedSegment& s, bool exact) {
+  const Vec3 a{s.ax, s.ay, s.az};
+  return exact ? a + 0.5 * Vec3{s.tx, s.ty, s.tz} : a;
+}
+
+// Moments about the centre of the elements' bounding box.
+void expand(std::span<const PackedSegment> el, bool exact, Cell& cell) {
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -1.0 * lo;
+  for (const PackedSegment& s : el) {
+    const Vec3 y = centreOf(s, exact);
+    lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
+    hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
+  }
+  const Vec3 c = 0.5 * (lo + hi);
+  double m1[3][3] = {}, m2[3][3][3] = {};
+  double weight = 0, weighted_delta2 = 0, radius = 0;
+  std::array<double, 3> m0{};
+  for (const PackedSegment& s : el) {
+    const double alpha[3] = {s.coef * s.tx, s.coef * s.ty, s.coef * s.tz};
+    const Vec3 d = centreOf(s, exact) - c;
+    const double sv[3] = {d.x, d.y, d.z};
+    const double t[3] = {s.tx, s.ty, s.tz};
+    const double a = std::sqrt(alpha[0] * alpha[0] + alpha[1] * alpha[1] + alpha[2] * alpha[2]);
+    weight += a;
+    weighted_delta2 += a * s.delta2;
+    radius = std::max(radius, norm(d) + (exact ? 0.5 * norm(Vec3{s.tx, s.ty, s.tz}) : 0.0));
+    for (int k = 0; k < 3; ++k) {
+      m0[k] += alpha[k];
+      for (int b = 0; b < 3; ++b) {
+        m1[k][b] += alpha[k] * sv[b];
+        for (int q = 0; q < 3; ++q)
+          m2[k][b][q] += alpha[k] * (sv[b] * sv[q] + (exact ? t[b] * t[q] / 12.0 : 0.0));
+      }
+    }
+  }
+  CellExpansion& e = cell.e;
+  e.cx = c.x;
+  e.cy = c.y;
+  e.cz = c.z;
+  e.delta2 = weight > 0 ? weighted_delta2 / weight : (el.empty() ? 0.0 : el[0].delta2);
+  e.m0 = m0;
+  cell.radius = radius;
+  constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+  for (int k = 0; k < 3; ++k) {
+    for (int b = 0; b < 3; ++b) e.m1x3[3 * k + b] = 3.0 * m1[k][b];
+    e.trx15[k] = -1.5 * (m2[k][0][0] + m2[k][1][1] + m2[k][2][2]);
+    for (int p = 0; p < 6; ++p) {
+      const int b = kPairs[p][0], q = kPairs[p][1];
+      e.m2x75[6 * k + p] = 7.5 * m2[k][b][q] * (b == q ? 1.0 : 2.0);
+    }
+  }
+  // eps_ika X[k][a] for i = x, y, z: X[y][z] - X[z][y], X[z][x] - X[x][z], X[x][y] - X[y][x].
+  constexpr int kCyclic[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+  for (int i = 0; i < 3; ++i) {
+    const int k = kCyclic[i][0], a = kCyclic[i][1];
+    e.m1a[i] = -(m1[k][a] - m1[a][k]);
+    for (int q = 0; q < 3; ++q) e.nx3[3 * i + q] = -3.0 * (m2[k][a][q] - m2[a][k][q]);
+  }
+}
+
+class ElementTree {
+ public:
+  ElementTree(std::span<const PackedSegment> elements, bool exact) : exact_(exact) {
+    order_.assign(elements.begin(), elements.end());
+    cells_.reserve(2 * (order_.size() / kLeafSize + 1));
+    if (!order_.empty()) build(0, static_cast<std::uint32_t>(order_.size()));
+  }
+
+  std::span<const PackedSegment> elements() const { return order_; }
+  const std::vector<Cell>& cells() const { return cells_; }
+
+ private:
+  // Splits at the median along the longest axis of the element centres' bounding box.
+  std::int32_t build(std::uint32_t begin, std::uint32_t end) {
+    const auto index = static_cast<std::int32_t>(cells_.size());
+    cells_.emplace_back();
+    cells_[index].begin = begin;
+    cells_[index].end = end;
+    const std::span<const PackedSegment> range(order_.data() + begin, end - begin);
+    expand(range, exact_, cells_[index]);
+    if (end - begin <= kLeafSize) return index;
+    Vec3 lo = centreOf(order_[begin], exact_), hi = lo;
+    for (std::uint32_t j = begin; j < end; ++j) {
+      const Vec3 y = centreOf(order_[j], exact_);
+      lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
+      hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
+    }
+    const Vec3 extent = hi - lo;
+    const int axis =
+        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const bool exact = exact_;
+    const auto key = [axis, exact](const PackedSegment& s) {
+      const Vec3 y = centreOf(s, exact);
+      return axis == 0 ? y.x : (axis == 1 ? y.y : y.z);
+    };
+    const std::uint32_t mid = begin + (end - begin) / 2;
+    std::nth_element(
+        order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+        [&key](const PackedSegment& a, const PackedSegment& b) { return key(a) < key(b); });
+    const std::int32_t left = build(begin, mid);
+    const std::int32_t right = build(mid, end);
+    cells_[index].child[0] = left;
+    cells_[index].child[1] = right;
+    return index;
+  }
+
+  bool exact_;
+  std::vector<PackedSegment> order_;
+  std::vector<Cell> cells_;
+};
+
+// Adds a cell's second-order expansion at every lane:
+//   u = P x R - inv3 m1a' - 3 inv5 N R,  P = inv3 M0 + inv5 (3 M1 R - 1.5 tr) + 7.5 inv7 Q,
+// R = x - c, inv = (|R|^2 + delta^2)^(-1/2), Q_k = R . M2[k] . R, m1a'_i = eps_ika M1[k][a]
+// (the signs and factors are folded into CellExpansion).
+void addMultipole(const CellExpansion& e, Tile& tile) {
+  const double cx = e.cx, cy = e.cy, cz = e.cz, d2 = e.delta2;
+  const std::array<double, 3> m0 = e.m0, tr = e.trx15, m1a = e.m1a;
+  const std::array<double, 9> m1 = e.m1x3, nm = e.nx3;
+  const std::array<double, 18> m2 = e.m2x75;
+#pragma omp simd
+  for (std::size_t i = 0; i < kTargetTile; ++i) {
+    const double rx = tile.px[i] - cx, ry = tile.py[i] - cy, rz = tile.pz[i] - cz;
+    const double inv = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz + d2);
+    const double inv2 = inv * inv, inv3 = inv * inv2, inv5 = inv3 * inv2, inv7 = inv5 * inv2;
+    const double xx = rx * rx, xy = rx * ry, xz = rx * rz, yy = ry * ry, yz = ry * rz, zz = rz * rz;
+    double p[3];
+    for (int k = 0; k < 3; ++k) {
+      const double m1r = m1[3 * k] * rx + m1[3 * k + 1] * ry + m1[3 * k + 2] * rz;
+      const double* q = &m2[6 * k];
+      const double qk = q[0] * xx + q[1] * xy + q[2] * xz + q[3] * yy + q[4] * yz + q[5] * zz;
+      p[k] = inv3 * m0[k] + inv5 * (m1r + tr[k]) + inv7 * qk;
+    }
+    const double nrx = nm[0] * rx + nm[1] * ry + nm[2] * rz;
+    const double nry = nm[3] * rx + nm[4] * ry + nm[5] * rz;
+    const double nrz = nm[6] * rx + nm[7] * ry + nm[8] * rz;
+    tile.ux[i] += p[1] * rz - p[2] * ry + inv3 * m1a[0] + inv5 * nrx;
+    tile.uy[i] += p[2] * rx - p[0] * rz + inv3 * m1a[1] + inv5 * nry;
+    tile.uz[i] += p[0] * ry - p[1] * rx + inv3 * m1a[2] + inv5 * nrz;
+  }
+}
+
+// What one target tile sums: expanded cells and directly summed leaves, in traversal order.
+struct InteractionList {
+  std::vector<std::int32_t> far, near;
+  std::size_t nearElements = 0;
+};
+
+double distanceToBox(double cx, double cy, double cz, const Vec3& lo, const Vec3& hi) {
+  const double dx = std::max({lo.x - cx, 0.0, cx - hi.x});
+  const double dy = std::max({lo.y - cy, 0.0, cy - hi.y});
+  const double dz = std::max({lo.z - cz, 0.0, cz - hi.z});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+void traverse(const ElementTree& tree, const Vec3& lo, const Vec3& hi, double theta,
+              InteractionList& list, std::vector<std::int32_t>& stack) {
+  list.far.clear();
+  list.near.clear();
+  list.nearElements = 0;
+  const std::vector<Cell>& cells = tree.cells();
+  if (cells.empty()) return;
+  stack.assign(1, 0);
+  while (!stack.empty()) {
+    const std::int32_t index = stack.back();
+    stack.pop_back();
+    const Cell& c = cells[index];
+    const double d = distanceToBox(c.e.cx, c.e.cy, c.e.cz, lo, hi);
+    if (c.radius < theta * d) {
+      list.far.push_back(index);
+    } else if (c.child[0] < 0) {
+      list.near.push_back(index);
+      list.nearElements += c.end - c.begin;
+    } else {
+      // Right child pushed first so the left one is visited first: a fixed order.
+      stack.push_back(c.child[1]);
+      stack.push_back(c.child[0]);
+    }
+  }
+}
+
+// Target points in Morton order of their position in the points' bounding box (ties by index),
+// so that consecutive tiles are compact.
+std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> points) {
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 extent = hi - lo;
+  const double size = std::max({extent.x, extent.y, extent.z, 1e-300});
+  const double scale = static_cast<double>((1u << 21) - 1) / size;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 q = (points[i] - lo) * scale;
+    keyed[i] = {mortonCode(static_cast<std::uint32_t>(q.x), static_cast<std::uint32_t>(q.y),
+                           static_cast<std::uint32_t>(q.z)),
+                static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  return order;
+}
+
+// Threads only from about 1e6 element-point terms per thread (biot_savart.cpp's threshold).
+constexpr double kMinTermsPerThread = 1048576.0;
+
+}  // namespace
+
+void treeSummation(std::span<const PackedSegment> elements, std::span<const Vec3> points,
+                   std::span<Vec3> velocities, const TreeSummationOptions& options) {
+  if (velocities.size() != points.size()) {
+    throw std::invalid_argument("treeSummation: points and velocities differ in size");
+  }
+  if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
+    throw std::invalid_argument("treeSummation: opening angle must be in [0, 1)");
+  }
+  if (points.empty()) return;
+  if (elements.empty()) {
+    std::fill(velocities.begin(), velocities.end(), Vec3{});
+    return;
+  }
+  const ElementTree tree(elements, options.exact_segment);
+  const std::vector<std::uint32_t> order = mortonOrder(points);
+  const std::size_t n = points.size();
+  const std::size_t tiles = (n + kTargetTile - 1) / kTargetTile;
+
+  // Interaction lists first (serially: a few hundred cell visits per tile), so the thread count
+  // can follow the actual work.
+  std::vector<InteractionList> lists(tiles);
+  std::vector<std::int32_t> stack;
+  double terms = 0;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    const std::size_t begin = t * kTargetTile, end = std::min(n, begin + kTargetTile);
+    Vec3 lo = points[order[begin]], hi = lo;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3& p = points[order[i]];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    traverse(tree, lo, hi, options.opening_angle, lists[t], stack);
+    terms += static_cast<double>(kTargetTile) * (static_cast<double>(lists[t].nearElements) +
+                                                 4.0 * static_cast<double>(lists[t].far.size()));
+  }
+  const int wanted = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int useful =
+      static_cast<int>(std::clamp(terms / kMinTermsPerThread, 1.0, static_cast<double>(tiles)));
+  const int team = std::max(1, std::min(wanted, useful));
+  const auto tile_count = static_cast<std::ptrdiff_t>(tiles);
+  const std::span<const PackedSegment> sorted = tree.elements();
+  const std::vector<Cell>& cells = tree.cells();
+
+#pragma omp parallel num_threads(team)
+  {
+    Tile tile;
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t t = 0; t < tile_count; ++t) {
+      const std::size_t begin = static_cast<std::size_t>(t) * kTargetTile;
+      const std::size_t count = std::min(kTargetTile, n - begin);
+      // A partial last tile is padded with its last point; the padded lanes are discarded.
+      for (std::size_t i = 0; i < kTargetTile; ++i) {
+        const Vec3& p = points[order[begin + std::min(i, count - 1)]];
+        tile.px[i] = p.x;
+        tile.py[i] = p.y;
+        tile.pz[i] = p.z;
+      }
+      tile.clearSums();
+      const InteractionList& list = lists[static_cast<std::size_t>(t)];
+      for (const std::int32_t c : list.far) addMultipole(cells[c].e, tile);
+      for (const std::int32_t c : list.near) {
+        const std::span<const PackedSegment> leaf =
+            sorted.subspan(cells[c].begin, cells[c].end - cells[c].begin);
+        if (options.exact_segment) {
+          addExactSegment(leaf, tile);
+        } else {
+          addMidpoint(leaf, tile);
+        }
+      }
+      for (std::size_t i = 0; i < count; ++i)
+        velocities[order[begin + i]] = {tile.ux[i], tile.uy[i], tile.uz[i]};
+    }
+  }
+}
+
+}  // namespace wake::detail
