@@ -1,6 +1,6 @@
-// WCSPH cost per stage at 10 K, 60 K and 240 K liquid particles (a resting block in a closed
-// tank, spacing h/2: ~33 neighbours), 1 and 2 threads. Counters: ms per call and seconds per
-// particle, so "cost per particle stays flat" can be read off directly.
+// WCSPH cost per stage (and the CSF surface tension stage) at 10 K, 60 K and 240 K liquid particles
+// (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads. Counters: ms
+// per call and seconds per particle, so "cost per particle stays flat" can be read off directly.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -13,6 +13,7 @@
 #include "sph/neighbour_update.h"
 #include "sph/pressure_viscosity_forces.h"
 #include "sph/summation_density.h"
+#include "surface/csf_surface_tension.h"
 #include "variants/variant_registry.h"
 
 namespace {
@@ -68,6 +69,13 @@ void BM_Forces(benchmark::State& st) {
   runStage(st, wake::computePressureViscosityForces);
 }
 
+// The CSF stage (Eqs. 11-14) on the same block: its colour pass over every particle's
+// neighbours, then curvature and force on the surface set (the block's six faces).
+void BM_SurfaceTension(benchmark::State& st) {
+  const wake::Stage stage = wake::makeSurfaceTensionStage(wake::SurfaceTensionParameters{});
+  runStage(st, stage.run);
+}
+
 void BM_FullStep(benchmark::State& st) {
   auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
   for (auto _ : st) sim->step();
@@ -84,6 +92,7 @@ BENCHMARK(BM_NeighbourSearch)->Apply(sizes);
 BENCHMARK(BM_BoundaryNeighbours)->Apply(sizes);
 BENCHMARK(BM_Density)->Apply(sizes);
 BENCHMARK(BM_Forces)->Apply(sizes);
+BENCHMARK(BM_SurfaceTension)->Apply(sizes);
 BENCHMARK(BM_FullStep)->Apply(sizes);
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "surface/csf_surface_tension.h"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 #include <vector>
 
 #include "core/simulation_state.h"
@@ -9,7 +11,9 @@
 namespace wake {
 namespace {
 
-// c_i = sum_j V_j W_ij (Eq. 11) and grad c_i = sum_j V_j gradW_ij (Eq. 12), V_j = m_j / rho_j.
+// grad c_i = sum_j V_j gradW_ij (Eq. 12) of the colour c_i = sum_j V_j W_ij (Eq. 11),
+// V_j = m_j / rho_j. c itself is not needed (the surface set, the normals and the force use only
+// its gradient), so the pass evaluates only dW/dr.
 void computeColour(const SimulationState& state, SurfaceTensionField& field) {
   const FluidParticles& f = state.fluid;
   const CubicSplineKernel& W = state.kernel;
@@ -18,20 +22,29 @@ void computeColour(const SimulationState& state, SurfaceTensionField& field) {
   std::vector<double>& volume = field.volume;
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t j = 0; j < n; ++j) volume[j] = f.mass[j] / f.density[j];
+  const Vec3* position = f.position.data();
+  const double* v = volume.data();
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Vec3 xi = f.position[i];
-    double c = 0.0;
-    Vec3 grad{};
-    for (std::uint32_t j : state.fluid_neighbours.of(i)) {
-      const Vec3 xij = xi - f.position[j];
-      const double r = norm(xij);
-      const double v = volume[j];
-      c += v * W.value(r);
-      grad += xij * (v * W.derivativeOverR(r));
+    const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
+    const std::span<const std::uint32_t> near = state.fluid_neighbours.of(i);
+    const std::uint32_t* idx = near.data();
+    const std::size_t count = near.size();
+    double gx = 0.0, gy = 0.0, gz = 0.0;
+    // Vectorised over neighbours (gathers): the loop is the stage's main cost, a sqrt and a
+    // division per pair. The sums are reassociated across lanes, the same way for every
+    // particle and thread count, so the result stays deterministic.
+#pragma omp simd reduction(+ : gx, gy, gz)
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint32_t j = idx[k];
+      const double dx = xi - position[j].x, dy = yi - position[j].y, dz = zi - position[j].z;
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double g = v[j] * W.derivativeOverR(r);
+      gx += dx * g;
+      gy += dy * g;
+      gz += dz * g;
     }
-    field.colour[i] = c;
-    field.colour_gradient[i] = grad;
+    field.colour_gradient[i] = {gx, gy, gz};
   }
 }
 
@@ -53,9 +66,9 @@ void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionPa
   }
   // kappa = -div n (Eq. 13) over neighbours in B.
   if (params.curvature == SurfaceTensionParameters::Curvature::kTangential)
-    tangentialDivergence(state, field.normal, field.on_surface, field.curvature);
+    tangentialDivergence(state, field.normal, field.on_surface, field.volume, field.curvature);
   else
-    normalisedDivergence(state, field.normal, field.on_surface, field.curvature);
+    normalisedDivergence(state, field.normal, field.on_surface, field.volume, field.curvature);
   const double kappa_max = params.maxCurvatureFor(h);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < count; ++i)

@@ -12,8 +12,9 @@
 namespace wake {
 
 struct SurfaceTensionField {
-  std::vector<double> colour;            // c_i = sum_j m_j / rho_j W_ij (Eq. 11), dimensionless
-  std::vector<Vec3> colour_gradient;     // grad c_i (Eq. 12), 1/m; points into the liquid
+  // grad c_i (Eq. 12) of the colour c_i = sum_j m_j / rho_j W_ij (Eq. 11), 1/m; points into the
+  // liquid. c itself is not kept: nothing downstream uses it.
+  std::vector<Vec3> colour_gradient;
   std::vector<Vec3> normal;              // grad c / |grad c| on the surface, else 0
   std::vector<std::uint8_t> on_surface;  // 1: i in B = {i : |grad c_i| > l0}
   std::vector<double> curvature;  // kappa_i = -div n_i (Eq. 13), 1/m, clamped; 0 off the surface
@@ -23,7 +24,6 @@ struct SurfaceTensionField {
   // Sizes every array for n particles. The stage overwrites every entry each step, so the old
   // values are not cleared (that was a tenth of the stage's time at 60 K particles).
   void resize(std::size_t n) {
-    colour.resize(n);
     colour_gradient.resize(n);
     normal.resize(n);
     on_surface.resize(n);

@@ -65,7 +65,8 @@ TEST(CsfGeometry, ColourAndNormalsOfABall) {
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double r = norm(f.position[i]);
     if (r < 8.0 * kSpacing - kH - 1e-9) {
-      EXPECT_NEAR(b.field.colour[i], 1.0, 2e-3) << "interior particle " << i;
+      // A full neighbourhood: c = 1 there, so its gradient vanishes to the sampling's symmetry.
+      EXPECT_LT(norm(b.field.colour_gradient[i]), 0.05 / kH) << "interior particle " << i;
       EXPECT_FALSE(b.field.on_surface[i]) << "interior particle " << i;
     }
     if (b.field.on_surface[i]) {

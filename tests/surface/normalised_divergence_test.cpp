@@ -17,7 +17,9 @@ constexpr int kHalf = 5;  // a 10 x 10 x 10 block
 std::vector<double> divergenceOf(const SimulationState& s, const std::vector<Vec3>& field,
                                  const std::vector<std::uint8_t>& include = {}) {
   std::vector<double> out(s.fluid.size());
-  normalisedDivergence(s, field, include, out);
+  std::vector<double> volume(s.fluid.size());
+  for (std::size_t j = 0; j < volume.size(); ++j) volume[j] = s.fluid.mass[j] / s.fluid.density[j];
+  normalisedDivergence(s, field, include, volume, out);
   return out;
 }
 
