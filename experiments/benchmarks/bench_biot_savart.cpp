@@ -1,9 +1,11 @@
 // Biot-Savart throughput (paper Eq. 10 with the Rosenhead-Moore core, and the exact segment
 // integral): point-segment interactions per second, M points x S segments, 1 and 2 threads.
 // The paper-sized case is 60 K liquid points in the wake region against 2 K filament segments;
-// target 3e8 interactions/s with 2 threads in double.
+// target 3e8 interactions/s with 2 threads in double. The Barnes-Hut tree (opening_angle > 0) is
+// timed beside the direct sum on the same case, with its error.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -32,10 +34,14 @@ WakeCase makeCase(std::size_t point_count, std::size_t segment_count) {
   return c;
 }
 
+// range(3): Barnes-Hut opening angle x 100 (0 = direct sum). For the tree the counter
+// interactions_per_s counts the direct sum's M x S pairs, so it reads as the equivalent direct
+// throughput; relative_l2 is its error against the direct sum (computed once, outside the timing).
 void BM_InducedVelocity(benchmark::State& state, wake::BiotSavartMethod method) {
   const auto points = static_cast<std::size_t>(state.range(0));
   const auto segments = static_cast<std::size_t>(state.range(1));
-  const wake::BiotSavartOptions options{method, static_cast<int>(state.range(2))};
+  const wake::BiotSavartOptions options{method, static_cast<int>(state.range(2)),
+                                        static_cast<double>(state.range(3)) / 100.0};
   const WakeCase c = makeCase(points, segments);
   std::vector<wake::Vec3> u(points);
   for (auto _ : state) {
@@ -47,21 +53,30 @@ void BM_InducedVelocity(benchmark::State& state, wake::BiotSavartMethod method) 
   state.counters["interactions_per_s"] =
       benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["threads"] = static_cast<double>(options.threads);
+  if (options.opening_angle > 0.0) {
+    std::vector<wake::Vec3> direct(points);
+    wake::inducedVelocity(c.filaments, c.points, direct, {method, options.threads, 0.0});
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < points; ++i) {
+      num += wake::squaredNorm(u[i] - direct[i]);
+      den += wake::squaredNorm(direct[i]);
+    }
+    state.counters["relative_l2"] = std::sqrt(num / den);
+  }
 }
 
 // Wall time, not the main thread's CPU time, is what the OpenMP loop saves.
-BENCHMARK_CAPTURE(BM_InducedVelocity, midpoint, wake::BiotSavartMethod::kMidpoint)
-    ->ArgNames({"points", "segments", "threads"})
-    ->Args({60000, 2048, 1})
-    ->Args({60000, 2048, 2})
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+// The paper-sized direct case, and the paper bunny's wake after 2.5 s (11 K liquid particles in
+// Cv, 5.6 K segments) direct and through the tree at theta = 0.3, 0.5, 0.7.
+void cases(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"points", "segments", "threads", "theta_x100"});
+  for (long t : {1L, 2L}) b->Args({60000, 2048, t, 0});
+  for (long theta : {0L, 30L, 50L, 70L}) b->Args({11200, 5600, 2, theta});
+  b->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+BENCHMARK_CAPTURE(BM_InducedVelocity, midpoint, wake::BiotSavartMethod::kMidpoint)->Apply(cases);
 BENCHMARK_CAPTURE(BM_InducedVelocity, exact_segment, wake::BiotSavartMethod::kExactSegment)
-    ->ArgNames({"points", "segments", "threads"})
-    ->Args({60000, 2048, 1})
-    ->Args({60000, 2048, 2})
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+    ->Apply(cases);
 
 }  // namespace
 
