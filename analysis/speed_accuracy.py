@@ -1,12 +1,12 @@
-"""The speed-accuracy trade: cost against error for four discretisation parameters, one table row
+"""The speed-accuracy trade: cost against error for five discretisation parameters, one table row
 per run and a log-log cost-error plot with one line per trade.
 
     /usr/bin/python3 analysis/speed_accuracy.py results/speed_accuracy
     (the runs come from experiments/matrix/run_speed_accuracy.py, which calls this at the end)
 
 Reads from FOLDER: runs/hydrostatic_quick_wcsph_spacing=*.h5, runs/dam_break_quick_wcsph_cfl=*.h5,
-ring_convergence.csv (build/validation/vortex_ring/ring_convergence), ring_core.csv (written by
-run_speed_accuracy.py); writes FOLDER/table.md, table.csv, table.tex and cost_error.png. A trade
+ring_convergence.csv (build/validation/vortex_ring/ring_convergence), ring_core.csv and tree.csv
+(written by run_speed_accuracy.py); writes FOLDER/table.md, table.csv, table.tex and cost_error.png. A trade
 whose inputs are missing is left out (and named on stderr).
 
 What each error is measured against (every one has an exact answer or a finest-run oracle):
@@ -44,6 +44,10 @@ What each error is measured against (every one has an exact answer or a finest-r
 
 Trades 3 and 4 time the Biot-Savart sum the wake variants use, not whole wake-run steps; their
 cost axis is ms per evaluation, drawn in its own panel.
+5. Barnes-Hut opening angle theta (wake.opening_angle), a wake-like set of 120 tilted rings
+   (about 4,000 segments, delta = 0.25 m) with 12,000 points in the same 15 x 5 x 2 m box. Oracle:
+   the direct sum (theta = 0); error = relative L2 norm of the difference over all points. Cost:
+   median ms per evaluation, 1 thread.
 """
 from __future__ import annotations
 
@@ -226,6 +230,18 @@ def ring_rows(convergence_csv=None, core_csv=None) -> list[Row]:
     return rows
 
 
+def tree_rows(tree_csv) -> list[Row]:
+    """The opening-angle trade: ms per evaluation and relative L2 error against the direct sum
+    (theta = 0, whose own row has error 0 and is the reference)."""
+    rows = []
+    for r in read_ring_csv(tree_csv):
+        theta = float(r["opening_angle"])
+        rows.append(Row("Biot-Savart opening angle", "theta", theta, int(r["points"]), 0, 1e3 * float(r["seconds"]),
+                        "ms/evaluation", float("nan"), float(r["relative_l2"]),
+                        f"direct sum, {r['segments']} segments (relative L2)", theta == 0.0))
+    return rows
+
+
 # --- assembling ---------------------------------------------------------------------------------
 
 def _cost(run: Run):
@@ -296,10 +312,12 @@ def collect(folder: Path) -> tuple[list[Row], dict]:
     rows += cfl
     conv, core = folder / "ring_convergence.csv", folder / "ring_core.csv"
     rows += ring_rows(conv if conv.exists() else None, core if core.exists() else None)
+    tree = folder / "tree.csv"
+    rows += tree_rows(tree) if tree.exists() else []
     order = list(dict.fromkeys(r.trade for r in rows))
     rows.sort(key=lambda r: order.index(r.trade))  # stable: each trade's rows together, in sweep order
     for name, present in (("spacing", sp), ("cfl", cfl), ("ring_convergence.csv", conv.exists()),
-                          ("ring_core.csv", core.exists())):
+                          ("ring_core.csv", core.exists()), ("tree.csv", tree.exists())):
         if not present:
             print(f"speed_accuracy: no {name} inputs in {folder}, trade left out", file=sys.stderr)
     return rows, fractions
@@ -335,7 +353,7 @@ def plot_cost_error(rows: list[Row], png: Path) -> None:
         if trades:
             ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
     axes[0].set_title("SPH: spacing h = 2s (hydrostatic), cfl (dam-break front)")
-    axes[1].set_title("Vortex ring: segments N, core radius delta")
+    axes[1].set_title("Biot-Savart: ring segments N, core radius delta, tree opening angle")
     save_figure(fig, png)
 
 

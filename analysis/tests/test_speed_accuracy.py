@@ -185,6 +185,17 @@ def test_ring_rows_pick_cases_and_convert_seconds(tmp_path):
     assert rows[3].value == 0.2 and rows[3].error == pytest.approx(0.06)
 
 
+def test_tree_rows_read_costs_errors_and_the_reference(tmp_path):
+    tree = tmp_path / "tree.csv"
+    tree.write_text("opening_angle,segments,points,relative_l2,seconds\n"
+                    "0,7000,12000,0,2.5e-2\n0.5,7000,12000,3e-3,4e-3\n")
+    rows = sa.tree_rows(tree)
+    assert [(r.value, r.is_reference) for r in rows] == [(0.0, True), (0.5, False)]
+    assert rows[1].cost_ms == pytest.approx(4.0) and rows[1].error == pytest.approx(3e-3)
+    assert rows[1].size == 12000 and "7000 segments" in rows[1].error_against
+    assert rows[0].cells()[8] == "0 (reference)"
+
+
 def test_main_writes_table_and_a_plot_that_opens(tmp_path):
     runs = tmp_path / "runs"
     runs.mkdir()
@@ -198,9 +209,12 @@ def test_main_writes_table_and_a_plot_that_opens(tmp_path):
     _dam_run(runs / "dam_break_quick_wcsph_cfl=0.8.h5", 0.8, 0.01, 1.0 + 0 * k)
     (tmp_path / "ring_core.csv").write_text("delta_over_R,N,method,value,error,seconds\n"
                                             "0.2,32,midpoint,6e-2,6e-2,3e-6\n0.1,64,midpoint,1.5e-2,1.5e-2,6e-6\n")
+    (tmp_path / "tree.csv").write_text("opening_angle,segments,points,relative_l2,seconds\n"
+                                       "0,7000,12000,0,2.5e-2\n0.3,7000,12000,4e-4,6e-3\n0.5,7000,12000,3e-3,4e-3\n")
     assert sa.main([str(tmp_path)]) == 0
     md = (tmp_path / "table.md").read_text()
     assert md.count("spacing, all layers") == 2 and md.count("spacing, depth >= 0.1 m") == 2 and md.count("time step (cfl)") == 2 and md.count("core radius") == 2
+    assert md.count("Biot-Savart opening angle") == 3
     with open(tmp_path / "table.csv") as f:
         table = {(r["trade"], r["total_s"]): r for r in csv.DictReader(f)}
     # the spacing runs: 1.2 and 1.05 x the exact pressure, 20 steps of 1 and 0.5 ms

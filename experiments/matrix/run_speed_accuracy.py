@@ -2,7 +2,7 @@
 
     /usr/bin/python3 experiments/matrix/run_speed_accuracy.py --out results/speed_accuracy
 
-Four trades (analysis/speed_accuracy.py documents every error and its reference):
+Five trades (analysis/speed_accuracy.py documents every error and its reference):
  1. spacing: hydrostatic_quick, wcsph, liquid spacing s in SPACINGS with h = 2 s (the coupled pair
     does not fit sweep.py's product grid, so the jobs are built here: the derived scene files are
     written to <out>/runs/scenes/), max_dt 10 ms (so dt = cfl h / c at every spacing), to the
@@ -16,6 +16,11 @@ Four trades (analysis/speed_accuracy.py documents every error and its reference)
     ring of radius R = 1 with core delta, N = the smallest power of two with segments <= delta
     (the runner's refinement rule: node_spacing defaults to max(delta, 2 d0)), timed, on the 129
     axis points of the ring validation -> <out>/ring_core.csv.
+ 5. opening angle: the same module's Biot-Savart sum through the Barnes-Hut tree (wake.opening_angle)
+    at theta in OPENING_ANGLES against the direct sum (theta = 0), 1 thread, on a wake-like set of
+    filaments: 120 tilted rings (delta = 0.25 m, segments of 0.2 m, about 4,000) strewn through a
+    15 x 5 x 2 m box with 12,000 points in it (the paper bunny's Cv after 2.5 s holds 5,600
+    segments and 11,200 liquid particles) -> <out>/tree.csv.
 Every wake-run job runs with --threads 1, one at a time; completed runs are skipped on a re-run.
 """
 from __future__ import annotations
@@ -41,6 +46,7 @@ SPACINGS = (0.05, 1.0 / 30.0, 0.025, 0.02)   # hydrostatic_quick's 0.6 x 0.6 x 0
 CFL_SWEEP = ROOT / "experiments" / "sweeps" / "speed_accuracy_cfl.json"
 CORE_RADII = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)   # delta / R
 RING_MAX_SEGMENTS = 4096
+OPENING_ANGLES = (0.0, 0.2, 0.3, 0.5, 0.7, 0.9)
 
 
 def spacing_jobs(out: Path, threads: int = 1) -> list[Job]:
@@ -88,12 +94,48 @@ def run_core_trade(build: Path, csv_path: Path, repeat_s: float = 0.05) -> None:
     csv_path.write_text("\n".join(rows) + "\n")
 
 
+def wake_like_filaments(seed: int = 1):
+    """(nodes (K, 3), [(first, count, circulation, delta)], points (M, 3)) of the opening-angle trade."""
+    import numpy as np
+    rng = np.random.default_rng(seed)
+    lo, hi = np.array([0.0, -2.5, 0.0]), np.array([15.0, 2.5, 2.0])
+    nodes, filaments = [], []
+    for f in range(120):
+        radius, tilt = 0.3 + 0.5 * (f % 4), rng.uniform(0.0, np.pi)
+        n = int(np.ceil(2 * np.pi * radius / 0.2))
+        a = 2 * np.pi * np.arange(n) / n
+        ring = np.column_stack([radius * np.cos(a) * np.cos(tilt), radius * np.sin(a), radius * np.cos(a) * np.sin(tilt)])
+        filaments.append((sum(len(x) for x in nodes), n, (-1.0 if f % 3 == 0 else 1.0) * (0.5 + 0.02 * f), 0.25))
+        nodes.append(ring + rng.uniform(lo, hi) + rng.normal(0.0, 0.05, size=ring.shape))
+    return np.vstack(nodes), filaments, rng.uniform(lo, hi, size=(12000, 3))
+
+
+def run_tree_trade(build: Path, csv_path: Path, repeat_s: float = 0.3, threads: int = 1) -> None:
+    """Median seconds per evaluation and relative L2 error against the direct sum, per theta."""
+    import numpy as np
+    sys.path.insert(0, str(build / "python"))
+    import wake  # noqa: E402
+
+    nodes, filaments, points = wake_like_filaments()
+    direct = wake.induced_velocity(points, nodes, filaments, "midpoint", threads, 0.0)
+    rows = ["opening_angle,segments,points,relative_l2,seconds"]
+    for theta in OPENING_ANGLES:
+        times, start = [], time.perf_counter()
+        while not times or time.perf_counter() - start < repeat_s:
+            t0 = time.perf_counter()
+            u = wake.induced_velocity(points, nodes, filaments, "midpoint", threads, theta)
+            times.append(time.perf_counter() - t0)
+        err = float(np.linalg.norm(u - direct) / np.linalg.norm(direct))
+        rows.append(f"{theta:g},{len(nodes)},{len(points)},{err:.6e},{float(np.median(times)):.6e}")
+    csv_path.write_text("\n".join(rows) + "\n")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "speed_accuracy")
     ap.add_argument("--wake-run", type=Path, default=default_wake_run())
-    ap.add_argument("--trades", default="spacing,cfl,resolution,core",
-                    help="comma-separated subset of spacing,cfl,resolution,core")
+    ap.add_argument("--trades", default="spacing,cfl,resolution,core,tree",
+                    help="comma-separated subset of spacing,cfl,resolution,core,tree")
     ap.add_argument("--analyse-only", action="store_true", help="only rebuild the table and plot")
     a = ap.parse_args(argv)
     trades = set(a.trades.split(","))
@@ -114,6 +156,8 @@ def main(argv=None) -> int:
             (a.out / "ring_convergence.csv").write_text(csv)
         if "core" in trades:
             run_core_trade(build, a.out / "ring_core.csv")
+        if "tree" in trades:
+            run_tree_trade(build, a.out / "tree.csv")
     from analysis.speed_accuracy import main as analyse  # noqa: E402
     rc = analyse([str(a.out)])
     return 1 if failed or rc else 0

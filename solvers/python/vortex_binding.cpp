@@ -40,12 +40,16 @@ std::vector<Vec3> toVec3(const DoubleArray& a, const char* name) {
 
 py::array_t<double> inducedVelocityPy(const DoubleArray& points, const DoubleArray& nodes,
                                       const std::vector<FilamentSpec>& filaments,
-                                      const std::string& method, int threads) {
+                                      const std::string& method, int threads,
+                                      double opening_angle) {
   const std::vector<Vec3> x = toVec3(points, "points");
   const std::vector<Vec3> p = toVec3(nodes, "nodes");
   BiotSavartOptions options;
   options.method = biotSavartMethodFromString(method);
   options.threads = threads;
+  if (!(opening_angle >= 0.0 && opening_angle < 1.0))
+    throw py::value_error("opening_angle must be in [0, 1), got " + std::to_string(opening_angle));
+  options.opening_angle = opening_angle;
   FilamentSet set;
   for (std::size_t f = 0; f < filaments.size(); ++f) {
     const auto& [first, count, circulation, core] = filaments[f];
@@ -74,12 +78,15 @@ py::array_t<double> inducedVelocityPy(const DoubleArray& points, const DoubleArr
 void bindVortex(py::module_& m) {
   m.def("induced_velocity", &inducedVelocityPy, py::arg("points"), py::arg("nodes"),
         py::arg("filaments"), py::arg("method") = "midpoint", py::arg("threads") = 0,
+        py::arg("opening_angle") = 0.0,
         R"(Velocity (M, 3) in m/s induced at points (M, 3) m by closed vortex filaments.
 
 nodes: (K, 3) m, all filaments' nodes; filaments: list of (first, count, circulation m^2/s,
 core_radius m), filament f owning nodes[first:first + count] as a closed polygon (count >= 2).
 method: "midpoint" (Eq. 10, Rosenhead-Moore core) or "exact_segment" (closed-form integral
-of the same kernel over each straight segment). threads: OpenMP threads, 0 for the default.)");
+of the same kernel over each straight segment). threads: OpenMP threads, 0 for the default.
+opening_angle: 0 sums every segment directly; theta in (0, 1) uses the Barnes-Hut tree (far
+clusters expanded to second order, error O(theta^3) per cluster), as wake.opening_angle does.)");
 }
 
 }  // namespace wake::python

@@ -208,6 +208,25 @@ def test_induced_velocity_sums_filaments_in_one_node_array():
     np.testing.assert_allclose(both, one + two, rtol=1e-12, atol=1e-15)
 
 
+def test_induced_velocity_through_the_tree_is_close_to_the_direct_sum():
+    rng = np.random.default_rng(4)
+    nodes, filaments = [], []
+    for f in range(30):
+        r = ring(0.3 + 0.1 * (f % 5), 24) + rng.uniform([0, -2, 0], [10, 2, 2])
+        filaments.append((24 * f, 24, 1.0 + 0.1 * f, 0.2))
+        nodes.append(r)
+    nodes = np.vstack(nodes)
+    points = rng.uniform([0, -2, 0], [10, 2, 2], size=(3000, 3))
+    direct = wake.induced_velocity(points, nodes, filaments)
+    errors = []
+    for theta in (0.7, 0.5, 0.3):
+        tree = wake.induced_velocity(points, nodes, filaments, opening_angle=theta)
+        errors.append(np.linalg.norm(tree - direct) / np.linalg.norm(direct))
+    assert 0 < errors[2] < errors[1] < errors[0] < 0.03, errors
+    with pytest.raises(ValueError, match="opening_angle"):
+        wake.induced_velocity(points, nodes, filaments, opening_angle=1.0)
+
+
 def test_induced_velocity_rejects_bad_input():
     nodes = ring(1.0, 8)
     good = [(0, 8, 1.0, 0.1)]
