@@ -7,9 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
-#include <utility>
 #include <vector>
 
 #include "core/morton.h"
@@ -49,60 +47,75 @@ Vec3 centreOf(const PackedSegment& s, bool exact) {
   return exact ? a + 0.5 * Vec3{s.tx, s.ty, s.tz} : a;
 }
 
-// Moments about the centre of the elements' bounding box.
-void expand(std::span<const PackedSegment> el, bool exact, Cell& cell) {
-  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-          std::numeric_limits<double>::max()};
-  Vec3 hi = -1.0 * lo;
-  for (const PackedSegment& s : el) {
-    const Vec3 y = centreOf(s, exact);
-    lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
-    hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
-  }
-  const Vec3 c = 0.5 * (lo + hi);
-  double m1[3][3] = {}, m2[3][3][3] = {};
-  double weight = 0, weighted_delta2 = 0, radius = 0;
-  std::array<double, 3> m0{};
+// Raw moments of a cell about its centre c: M0 = sum alpha, M1[k][b] = sum alpha_k s_b,
+// M2[k][b][q] = sum alpha_k (s_b s_q + [exact] t_b t_q / 12), s = y - c.
+struct RawMoments {
+  double m0[3] = {};
+  double m1[3][3] = {};
+  double m2[3][3][3] = {};
+  double weight = 0, weighted_delta2 = 0;  // sum |alpha|, sum |alpha| delta^2
+};
+
+void addElements(std::span<const PackedSegment> el, bool exact, const Vec3& c, RawMoments& m) {
   for (const PackedSegment& s : el) {
     const double alpha[3] = {s.coef * s.tx, s.coef * s.ty, s.coef * s.tz};
     const Vec3 d = centreOf(s, exact) - c;
     const double sv[3] = {d.x, d.y, d.z};
     const double t[3] = {s.tx, s.ty, s.tz};
     const double a = std::sqrt(alpha[0] * alpha[0] + alpha[1] * alpha[1] + alpha[2] * alpha[2]);
-    weight += a;
-    weighted_delta2 += a * s.delta2;
-    radius = std::max(radius, norm(d) + (exact ? 0.5 * norm(Vec3{s.tx, s.ty, s.tz}) : 0.0));
+    m.weight += a;
+    m.weighted_delta2 += a * s.delta2;
     for (int k = 0; k < 3; ++k) {
-      m0[k] += alpha[k];
+      m.m0[k] += alpha[k];
       for (int b = 0; b < 3; ++b) {
-        m1[k][b] += alpha[k] * sv[b];
+        m.m1[k][b] += alpha[k] * sv[b];
         for (int q = 0; q < 3; ++q)
-          m2[k][b][q] += alpha[k] * (sv[b] * sv[q] + (exact ? t[b] * t[q] / 12.0 : 0.0));
+          m.m2[k][b][q] += alpha[k] * (sv[b] * sv[q] + (exact ? t[b] * t[q] / 12.0 : 0.0));
       }
     }
   }
-  CellExpansion& e = cell.e;
+}
+
+// A child's moments moved to the parent's centre, d = c_child - c_parent (s' = s + d):
+// M1' = M1 + M0 d, M2' = M2 + M1 (x) d + d (x) M1 + M0 d d (the segments' own t t / 12 moves
+// unchanged).
+void addTranslated(const RawMoments& child, const Vec3& shift, RawMoments& m) {
+  const double d[3] = {shift.x, shift.y, shift.z};
+  m.weight += child.weight;
+  m.weighted_delta2 += child.weighted_delta2;
+  for (int k = 0; k < 3; ++k) {
+    m.m0[k] += child.m0[k];
+    for (int b = 0; b < 3; ++b) {
+      m.m1[k][b] += child.m1[k][b] + child.m0[k] * d[b];
+      for (int q = 0; q < 3; ++q)
+        m.m2[k][b][q] += child.m2[k][b][q] + child.m1[k][b] * d[q] + child.m1[k][q] * d[b] +
+                         child.m0[k] * d[b] * d[q];
+    }
+  }
+}
+
+// The evaluation's pre-scaled coefficients (see addMultipole) from the raw moments.
+void finish(const RawMoments& m, const Vec3& c, double fallback_delta2, CellExpansion& e) {
   e.cx = c.x;
   e.cy = c.y;
   e.cz = c.z;
-  e.delta2 = weight > 0 ? weighted_delta2 / weight : (el.empty() ? 0.0 : el[0].delta2);
-  e.m0 = m0;
-  cell.radius = radius;
+  e.delta2 = m.weight > 0 ? m.weighted_delta2 / m.weight : fallback_delta2;
+  for (int k = 0; k < 3; ++k) e.m0[k] = m.m0[k];
   constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
   for (int k = 0; k < 3; ++k) {
-    for (int b = 0; b < 3; ++b) e.m1x3[3 * k + b] = 3.0 * m1[k][b];
-    e.trx15[k] = -1.5 * (m2[k][0][0] + m2[k][1][1] + m2[k][2][2]);
+    for (int b = 0; b < 3; ++b) e.m1x3[3 * k + b] = 3.0 * m.m1[k][b];
+    e.trx15[k] = -1.5 * (m.m2[k][0][0] + m.m2[k][1][1] + m.m2[k][2][2]);
     for (int p = 0; p < 6; ++p) {
       const int b = kPairs[p][0], q = kPairs[p][1];
-      e.m2x75[6 * k + p] = 7.5 * m2[k][b][q] * (b == q ? 1.0 : 2.0);
+      e.m2x75[6 * k + p] = 7.5 * m.m2[k][b][q] * (b == q ? 1.0 : 2.0);
     }
   }
   // eps_ika X[k][a] for i = x, y, z: X[y][z] - X[z][y], X[z][x] - X[x][z], X[x][y] - X[y][x].
   constexpr int kCyclic[3][2] = {{1, 2}, {2, 0}, {0, 1}};
   for (int i = 0; i < 3; ++i) {
     const int k = kCyclic[i][0], a = kCyclic[i][1];
-    e.m1a[i] = -(m1[k][a] - m1[a][k]);
-    for (int q = 0; q < 3; ++q) e.nx3[3 * i + q] = -3.0 * (m2[k][a][q] - m2[a][k][q]);
+    e.m1a[i] = -(m.m1[k][a] - m.m1[a][k]);
+    for (int q = 0; q < 3; ++q) e.nx3[3 * i + q] = -3.0 * (m.m2[k][a][q] - m.m2[a][k][q]);
   }
 }
 
@@ -111,44 +124,62 @@ class ElementTree {
   ElementTree(std::span<const PackedSegment> elements, bool exact) : exact_(exact) {
     order_.assign(elements.begin(), elements.end());
     cells_.reserve(2 * (order_.size() / kLeafSize + 1));
-    if (!order_.empty()) build(0, static_cast<std::uint32_t>(order_.size()));
+    RawMoments root;
+    if (!order_.empty()) build(0, static_cast<std::uint32_t>(order_.size()), root);
   }
 
   std::span<const PackedSegment> elements() const { return order_; }
   const std::vector<Cell>& cells() const { return cells_; }
 
  private:
-  // Splits at the median along the longest axis of the element centres' bounding box.
-  std::int32_t build(std::uint32_t begin, std::uint32_t end) {
+  // Splits at the median along the longest axis of the element centres' bounding box; the
+  // expansion centre is that box's centre. Moments are summed from the elements at the leaves
+  // and moved up from the children elsewhere (each element is touched once, not once per level).
+  std::int32_t build(std::uint32_t begin, std::uint32_t end, RawMoments& moments) {
     const auto index = static_cast<std::int32_t>(cells_.size());
     cells_.emplace_back();
     cells_[index].begin = begin;
     cells_[index].end = end;
-    const std::span<const PackedSegment> range(order_.data() + begin, end - begin);
-    expand(range, exact_, cells_[index]);
-    if (end - begin <= kLeafSize) return index;
     Vec3 lo = centreOf(order_[begin], exact_), hi = lo;
     for (std::uint32_t j = begin; j < end; ++j) {
       const Vec3 y = centreOf(order_[j], exact_);
       lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
       hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
     }
-    const Vec3 extent = hi - lo;
-    const int axis =
-        extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-    const bool exact = exact_;
-    const auto key = [axis, exact](const PackedSegment& s) {
-      const Vec3 y = centreOf(s, exact);
-      return axis == 0 ? y.x : (axis == 1 ? y.y : y.z);
-    };
-    const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(
-        order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-        [&key](const PackedSegment& a, const PackedSegment& b) { return key(a) < key(b); });
-    const std::int32_t left = build(begin, mid);
-    const std::int32_t right = build(mid, end);
-    cells_[index].child[0] = left;
-    cells_[index].child[1] = right;
+    const Vec3 c = 0.5 * (lo + hi);
+    double radius = 0;
+    for (std::uint32_t j = begin; j < end; ++j) {
+      const PackedSegment& e = order_[j];
+      radius = std::max(radius, norm(centreOf(e, exact_) - c) +
+                                    (exact_ ? 0.5 * norm(Vec3{e.tx, e.ty, e.tz}) : 0.0));
+    }
+    cells_[index].radius = radius;
+    moments = RawMoments{};
+    if (end - begin <= kLeafSize) {
+      addElements(std::span<const PackedSegment>(order_.data() + begin, end - begin), exact_, c,
+                  moments);
+    } else {
+      const Vec3 extent = hi - lo;
+      const int axis =
+          extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+      const bool exact = exact_;
+      const auto key = [axis, exact](const PackedSegment& s) {
+        const Vec3 y = centreOf(s, exact);
+        return axis == 0 ? y.x : (axis == 1 ? y.y : y.z);
+      };
+      const std::uint32_t mid = begin + (end - begin) / 2;
+      std::nth_element(
+          order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+          [&key](const PackedSegment& a, const PackedSegment& b) { return key(a) < key(b); });
+      RawMoments child;
+      for (int side = 0; side < 2; ++side) {
+        const std::int32_t ci = side == 0 ? build(begin, mid, child) : build(mid, end, child);
+        cells_[index].child[side] = ci;
+        const CellExpansion& ce = cells_[ci].e;
+        addTranslated(child, Vec3{ce.cx, ce.cy, ce.cz} - c, moments);
+      }
+    }
+    finish(moments, c, order_[begin].delta2, cells_[index].e);
     return index;
   }
 
@@ -227,8 +258,9 @@ void traverse(const ElementTree& tree, const Vec3& lo, const Vec3& hi, double th
   }
 }
 
-// Target points in Morton order of their position in the points' bounding box (ties by index),
-// so that consecutive tiles are compact.
+// Target points in Morton order of their position in the points' bounding box (10 bits per
+// axis, ties by index), so that consecutive tiles are compact. Key and index share one 64-bit
+// word, so the sort compares integers.
 std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> points) {
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) {
@@ -237,17 +269,19 @@ std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> points) {
   }
   const Vec3 extent = hi - lo;
   const double size = std::max({extent.x, extent.y, extent.z, 1e-300});
-  const double scale = static_cast<double>((1u << 21) - 1) / size;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  const double scale = 1023.0 / size;
+  std::vector<std::uint64_t> keyed(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3 q = (points[i] - lo) * scale;
-    keyed[i] = {mortonCode(static_cast<std::uint32_t>(q.x), static_cast<std::uint32_t>(q.y),
-                           static_cast<std::uint32_t>(q.z)),
-                static_cast<std::uint32_t>(i)};
+    keyed[i] = mortonCode(static_cast<std::uint32_t>(q.x), static_cast<std::uint32_t>(q.y),
+                          static_cast<std::uint32_t>(q.z))
+                   << 32 |
+               static_cast<std::uint64_t>(i);
   }
   std::sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> order(points.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+    order[i] = static_cast<std::uint32_t>(keyed[i] & 0xffffffffu);
   return order;
 }
 

@@ -181,14 +181,25 @@ TEST(VortexTree, EdgeCasesAndBadInput) {
                   {BiotSavartMethod::kMidpoint, 1, 0.5});
   EXPECT_THROW(inducedVelocity(s.filaments, s.points, u, {BiotSavartMethod::kMidpoint, 1, 1.0}),
                std::invalid_argument);
-  // All targets at one position (a degenerate tile box) far from the scene.
+  // All targets at one position (a degenerate tile box) 18 m beyond the scene: the worst case.
+  // Every filament is closed, so the total strength cancels and the field there is the weak
+  // dipole field, while each expanded cell holds arcs whose own truncation errors do not cancel:
+  // relative to that field the error is about (r_c / d)^2, not (r_c / d)^3 (measured 0.41 at
+  // theta 0.5 and 0.3, where the root's two halves are expanded; 0.12 at 0.2; 3.6e-3 at 0.1).
+  // Inside the wake, where the near field dominates, the same settings give 0.29 % (test above).
   std::vector<Vec3> same(100, Vec3{30.0, 0.0, 0.0}), a(100), b(100);
   inducedVelocity(s.filaments, same, a, {BiotSavartMethod::kMidpoint, 1, 0.0});
-  for (const double theta : {0.5, 0.3, 0.2, 0.1}) {
+  double previous = 1.0;
+  for (const double theta : {0.5, 0.2, 0.1}) {
     inducedVelocity(s.filaments, same, b, {BiotSavartMethod::kMidpoint, 1, theta});
-    std::printf("far target theta %.1f: relative error %.3g\n", theta, relativeL2(b, a));
+    const double error = relativeL2(b, a);
+    std::printf("far target theta %.1f: relative error %.3g\n", theta, error);
     for (std::size_t i = 1; i < b.size(); ++i) ASSERT_EQ(b[i].x, b[0].x);
+    EXPECT_LT(error, previous) << theta;
+    EXPECT_LT(error, 0.6) << theta;
+    previous = error;
   }
+  EXPECT_LT(previous, 1e-2);
 }
 
 }  // namespace
