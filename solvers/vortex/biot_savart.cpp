@@ -31,6 +31,9 @@ std::vector<PackedSegment> packSegments(const FilamentSet& set, BiotSavartMethod
       if (enabled[k] == 0) continue;  // sign(p_j, p_j+1) = 0, Eq. 5
       const Vec3& a = nodes[k];
       const Vec3 t = nodes[set.nextNode(f, k)] - a;
+      // A segment between coincident nodes induces nothing (and would be 0/0 in the exact
+      // segment formula).
+      if (squaredNorm(t) == 0.0) continue;
       const Vec3 anchor = method == BiotSavartMethod::kMidpoint ? a + 0.5 * t : a;
       out.push_back({anchor.x, anchor.y, anchor.z, t.x, t.y, t.z, coef, delta2});
     }
@@ -77,11 +80,14 @@ void inducedVelocity(const FilamentSet& filaments, std::span<const Vec3> points,
   if (velocities.size() != points.size()) {
     throw std::invalid_argument("inducedVelocity: points and velocities differ in size");
   }
+  if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
+    throw std::invalid_argument("inducedVelocity: opening angle must be in [0, 1)");
+  }
   const std::vector<PackedSegment> segments = packSegments(filaments, options.method);
   if (options.opening_angle > 0.0) {
     detail::treeSummation(segments, points, velocities,
                           {options.method == BiotSavartMethod::kExactSegment, options.opening_angle,
-                           options.threads});
+                           options.threads, options.workspace});
     return;
   }
   const std::size_t n = points.size();

@@ -17,6 +17,7 @@
 
 #include "core/filament_set.h"
 #include "core/vec3.h"
+#include "vortex/summation_workspace.h"
 
 namespace wake {
 
@@ -33,6 +34,8 @@ struct BiotSavartOptions {
   // far field of clusters of segments to second order (vortex_tree.h), with an error of
   // O(theta^3) of each cluster's contribution, measured in tests/vortex/vortex_tree_test.cpp.
   double opening_angle = 0.0;
+  // Memory the tree reuses between calls (summation_workspace.h); null allocates per call.
+  SummationWorkspace* workspace = nullptr;
 };
 
 // Writes into velocities[i] (m/s) the velocity induced at points[i] (m) by all enabled segments

@@ -24,8 +24,13 @@ bool transposeBoundaryLists(const SimulationState& state, std::span<const std::u
   if (lists.queryCount() != f.size() || lists.queryCount() == 0 ||
       state.boundary_grid.radius() != state.fluid_grid.radius())
     return false;
+  if (obstacle.empty()) {
+    out.offsets.assign(1, 0);
+    out.indices.clear();
+    return true;
+  }
   std::vector<std::int64_t> slot(b.size(), -1);
-  Vec3 lo = b.position[obstacle.empty() ? 0 : obstacle[0]], hi = lo;
+  Vec3 lo = b.position[obstacle[0]], hi = lo;
   for (std::size_t q = 0; q < obstacle.size(); ++q) {
     const Vec3& x = b.position[obstacle[q]];
     slot[obstacle[q]] = static_cast<std::int64_t>(q);

@@ -47,16 +47,20 @@ bool isFinite(const Mat3& m) {
 }  // namespace
 
 void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
-                         double delta, std::span<Vec3> out, int threads, double opening_angle) {
+                         double delta, std::span<Vec3> out, int threads, double opening_angle,
+                         SummationWorkspace* workspace) {
   if (out.size() != points.size()) {
     throw std::invalid_argument("blobInducedVelocity: points and out differ in size");
   }
   if (!(delta > 0.0) || !std::isfinite(delta)) {
     throw std::invalid_argument("blobInducedVelocity: delta must be positive and finite");
   }
+  if (!(opening_angle >= 0.0 && opening_angle < 1.0)) {
+    throw std::invalid_argument("blobInducedVelocity: opening angle must be in [0, 1)");
+  }
   const std::vector<PackedSegment> packed = packParticles(particles, delta * delta);
   if (opening_angle > 0.0) {
-    detail::treeSummation(packed, points, out, {false, opening_angle, threads});
+    detail::treeSummation(packed, points, out, {false, opening_angle, threads, workspace});
     return;
   }
   const std::size_t n = points.size();

@@ -13,6 +13,7 @@
 #include "core/vec3.h"
 #include "core/vortex_particles.h"
 #include "vortex/mat3.h"
+#include "vortex/summation_workspace.h"
 
 namespace wake {
 
@@ -22,11 +23,12 @@ namespace wake {
 // points: M positions (m); out: M velocities (m/s), overwritten; delta in m (> 0, finite).
 // Each point's sum runs in particle order, so the result is bit-identical for any thread count;
 // threads (0: OpenMP default) are used only from about 1e6 pairs per thread. opening_angle > 0
-// (< 1) sums the far field by a Barnes-Hut tree instead (vortex_tree.h; also thread-independent).
+// (< 1) sums the far field by a Barnes-Hut tree instead (vortex_tree.h; also thread-independent),
+// reusing `workspace`'s memory when one is given.
 // Throws std::invalid_argument if out.size() != points.size() or delta is not positive.
 void blobInducedVelocity(const VortexParticles& particles, std::span<const Vec3> points,
                          double delta, std::span<Vec3> out, int threads = 0,
-                         double opening_angle = 0.0);
+                         double opening_angle = 0.0, SummationWorkspace* workspace = nullptr);
 
 // Artificial dissipation: omega_p *= 2^(-dt / half_life), the exact solution of
 // d omega/dt = -(ln 2 / half_life) omega over dt, so any step sequence summing to half_life halves

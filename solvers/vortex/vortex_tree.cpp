@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "core/morton.h"
+#include "vortex/summation_workspace.h"
 
 namespace wake::detail {
 namespace {
 
-// Leaves hold at most this many elements: small enough that a near leaf costs little more than
-// the cell expansion it replaces (a multipole term costs about four direct terms), large enough
-// to keep the tree shallow.
+// Leaves hold at most this many elements (unless their centres share one Morton key): small enough
+// that a near leaf costs little more than the cell expansion it replaces (a multipole term costs
+// about four direct terms), large enough to keep the tree shallow.
 constexpr std::size_t kLeafSize = 16;
 constexpr std::size_t kTargetTile = 64;
 using Tile = PointTile<kTargetTile>;
@@ -57,21 +58,39 @@ struct RawMoments {
 };
 
 void addElements(std::span<const PackedSegment> el, bool exact, const Vec3& c, RawMoments& m) {
+  // Accumulated in locals (the compiler cannot keep m's members in registers across the loop:
+  // they might alias the elements) over the 6 distinct (b, q) pairs of the symmetric M2.
+  double m0[3] = {}, m1[3][3] = {}, m2[3][6] = {}, weight = 0, weighted_delta2 = 0;
+  constexpr int kPairs[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
   for (const PackedSegment& s : el) {
     const double alpha[3] = {s.coef * s.tx, s.coef * s.ty, s.coef * s.tz};
     const Vec3 d = centreOf(s, exact) - c;
     const double sv[3] = {d.x, d.y, d.z};
     const double t[3] = {s.tx, s.ty, s.tz};
+    const double own = exact ? 1.0 / 12.0 : 0.0;
+    double ss[6];
+    for (int p = 0; p < 6; ++p) {
+      const int b = kPairs[p][0], q = kPairs[p][1];
+      ss[p] = sv[b] * sv[q] + own * t[b] * t[q];
+    }
     const double a = std::sqrt(alpha[0] * alpha[0] + alpha[1] * alpha[1] + alpha[2] * alpha[2]);
-    m.weight += a;
-    m.weighted_delta2 += a * s.delta2;
+    weight += a;
+    weighted_delta2 += a * s.delta2;
     for (int k = 0; k < 3; ++k) {
-      m.m0[k] += alpha[k];
-      for (int b = 0; b < 3; ++b) {
-        m.m1[k][b] += alpha[k] * sv[b];
-        for (int q = 0; q < 3; ++q)
-          m.m2[k][b][q] += alpha[k] * (sv[b] * sv[q] + (exact ? t[b] * t[q] / 12.0 : 0.0));
-      }
+      m0[k] += alpha[k];
+      for (int b = 0; b < 3; ++b) m1[k][b] += alpha[k] * sv[b];
+      for (int p = 0; p < 6; ++p) m2[k][p] += alpha[k] * ss[p];
+    }
+  }
+  m.weight += weight;
+  m.weighted_delta2 += weighted_delta2;
+  for (int k = 0; k < 3; ++k) {
+    m.m0[k] += m0[k];
+    for (int b = 0; b < 3; ++b) m.m1[k][b] += m1[k][b];
+    for (int p = 0; p < 6; ++p) {
+      const int b = kPairs[p][0], q = kPairs[p][1];
+      m.m2[k][b][q] += m2[k][p];
+      if (b != q) m.m2[k][q][b] += m2[k][p];
     }
   }
 }
@@ -119,61 +138,135 @@ void finish(const RawMoments& m, const Vec3& c, double fallback_delta2, CellExpa
   }
 }
 
+// Morton keys of positions in their bounding box, 10 bits per axis, each in the upper half of a
+// 64-bit word with the position's index in the lower half, sorted by a stable radix sort
+// (three 10-bit passes): ascending key, ties by index. Linear in the count, no comparisons.
+constexpr int kKeyBits = 30;
+
+void sortedMortonWords(std::span<const Vec3> positions, std::vector<std::uint64_t>& words,
+                       std::vector<std::uint64_t>& other) {
+  Vec3 lo = positions[0], hi = positions[0];
+  for (const Vec3& p : positions) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 extent = hi - lo;
+  const double size = std::max({extent.x, extent.y, extent.z, 1e-300});
+  const double scale = 1023.0 / size;
+  const std::size_t n = positions.size();
+  words.resize(n);
+  other.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 q = (positions[i] - lo) * scale;
+    words[i] = mortonCode(static_cast<std::uint32_t>(q.x), static_cast<std::uint32_t>(q.y),
+                          static_cast<std::uint32_t>(q.z))
+                   << 32 |
+               static_cast<std::uint64_t>(i);
+  }
+  for (int shift = 32; shift < 32 + kKeyBits; shift += 10) {
+    std::array<std::size_t, 1025> start{};
+    for (const std::uint64_t w : words) ++start[((w >> shift) & 1023u) + 1];
+    for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    for (const std::uint64_t w : words) other[start[(w >> shift) & 1023u]++] = w;
+    words.swap(other);
+  }
+}
+
+// A binary radix tree over the elements sorted by the Morton key of their centres: a cell's
+// elements are a contiguous range sharing a key prefix, split where the next key bit changes
+// (the midplane of the cell's power-of-two box, axes taken in turn), ranges with one side empty
+// skipped. Sorting once and splitting by binary search moves no data during the build; a
+// longest-axis median split did the same job 10x slower (unpredictable comparisons).
+struct TreeBuffers {
+  std::vector<std::uint64_t> words, other;
+  std::vector<Vec3> unsorted_centres, centres;
+  std::vector<std::uint32_t> keys;
+  std::vector<PackedSegment> order;
+  std::vector<double> reach;
+  std::vector<Cell> cells;
+};
+
 class ElementTree {
  public:
-  ElementTree(std::span<const PackedSegment> elements, bool exact) : exact_(exact) {
-    order_.assign(elements.begin(), elements.end());
-    cells_.reserve(2 * (order_.size() / kLeafSize + 1));
+  ElementTree(std::span<const PackedSegment> elements, bool exact, TreeBuffers& b)
+      : exact_(exact),
+        keys_(b.keys),
+        order_(b.order),
+        centres_(b.centres),
+        reach_(b.reach),
+        cells_(b.cells) {
+    const std::size_t n = elements.size();
+    cells_.clear();
+    order_.clear();
+    if (n == 0) return;
+    std::vector<Vec3>& centres = b.unsorted_centres;
+    centres.resize(n);
+    for (std::size_t j = 0; j < n; ++j) centres[j] = centreOf(elements[j], exact);
+    sortedMortonWords(centres, b.words, b.other);
+    const std::vector<std::uint64_t>& words = b.words;
+    keys_.resize(n);
+    order_.resize(n);
+    centres_.resize(n);
+    reach_.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto e = static_cast<std::size_t>(words[j] & 0xffffffffu);
+      keys_[j] = static_cast<std::uint32_t>(words[j] >> 32);
+      order_[j] = elements[e];
+      centres_[j] = centres[e];
+      const PackedSegment& s = order_[j];
+      reach_[j] = exact ? 0.5 * norm(Vec3{s.tx, s.ty, s.tz}) : 0.0;
+    }
+    cells_.reserve(n / 4 + 2);
     RawMoments root;
-    if (!order_.empty()) build(0, static_cast<std::uint32_t>(order_.size()), root);
+    build(0, static_cast<std::uint32_t>(n), kKeyBits - 1, root);
   }
 
   std::span<const PackedSegment> elements() const { return order_; }
   const std::vector<Cell>& cells() const { return cells_; }
 
  private:
-  // Splits at the median along the longest axis of the element centres' bounding box; the
-  // expansion centre is that box's centre. Moments are summed from the elements at the leaves
-  // and moved up from the children elsewhere (each element is touched once, not once per level).
-  std::int32_t build(std::uint32_t begin, std::uint32_t end, RawMoments& moments) {
+  // Cell over [begin, end), whose keys agree above `bit`. The expansion centre is the centre of
+  // the elements' bounding box. Moments are summed from the elements at the leaves and moved up
+  // from the children elsewhere (each element is touched once, not once per level).
+  std::int32_t build(std::uint32_t begin, std::uint32_t end, int bit, RawMoments& moments) {
+    // The first key bit at which the range divides, and where.
+    std::uint32_t mid = begin;
+    if (end - begin > kLeafSize) {
+      for (; bit >= 0; --bit) {
+        const auto first_set =
+            std::partition_point(keys_.begin() + begin, keys_.begin() + end,
+                                 [bit](std::uint32_t k) { return ((k >> bit) & 1u) == 0; });
+        mid = static_cast<std::uint32_t>(first_set - keys_.begin());
+        if (mid != begin && mid != end) break;
+      }
+    }
+    const bool leaf = end - begin <= kLeafSize || bit < 0;  // bit < 0: coincident keys
     const auto index = static_cast<std::int32_t>(cells_.size());
     cells_.emplace_back();
     cells_[index].begin = begin;
     cells_[index].end = end;
-    Vec3 lo = centreOf(order_[begin], exact_), hi = lo;
+    Vec3 lo = centres_[begin], hi = lo;
+    double reach = 0;
     for (std::uint32_t j = begin; j < end; ++j) {
-      const Vec3 y = centreOf(order_[j], exact_);
+      const Vec3& y = centres_[j];
       lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
       hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
+      reach = std::max(reach, reach_[j]);
     }
     const Vec3 c = 0.5 * (lo + hi);
-    double radius = 0;
-    for (std::uint32_t j = begin; j < end; ++j) {
-      const PackedSegment& e = order_[j];
-      radius = std::max(radius, norm(centreOf(e, exact_) - c) +
-                                    (exact_ ? 0.5 * norm(Vec3{e.tx, e.ty, e.tz}) : 0.0));
-    }
-    cells_[index].radius = radius;
+    // r_c >= every element's |y - c| + its reach (one square root per cell).
+    double d2 = 0;
+    for (std::uint32_t j = begin; j < end; ++j) d2 = std::max(d2, squaredNorm(centres_[j] - c));
+    cells_[index].radius = std::sqrt(d2) + reach;
     moments = RawMoments{};
-    if (end - begin <= kLeafSize) {
-      addElements(std::span<const PackedSegment>(order_.data() + begin, end - begin), exact_, c,
+    if (leaf) {
+      addElements(std::span<const PackedSegment>(order_).subspan(begin, end - begin), exact_, c,
                   moments);
     } else {
-      const Vec3 extent = hi - lo;
-      const int axis =
-          extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-      const bool exact = exact_;
-      const auto key = [axis, exact](const PackedSegment& s) {
-        const Vec3 y = centreOf(s, exact);
-        return axis == 0 ? y.x : (axis == 1 ? y.y : y.z);
-      };
-      const std::uint32_t mid = begin + (end - begin) / 2;
-      std::nth_element(
-          order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-          [&key](const PackedSegment& a, const PackedSegment& b) { return key(a) < key(b); });
       RawMoments child;
       for (int side = 0; side < 2; ++side) {
-        const std::int32_t ci = side == 0 ? build(begin, mid, child) : build(mid, end, child);
+        const std::int32_t ci =
+            side == 0 ? build(begin, mid, bit - 1, child) : build(mid, end, bit - 1, child);
         cells_[index].child[side] = ci;
         const CellExpansion& ce = cells_[ci].e;
         addTranslated(child, Vec3{ce.cx, ce.cy, ce.cz} - c, moments);
@@ -184,8 +277,11 @@ class ElementTree {
   }
 
   bool exact_;
-  std::vector<PackedSegment> order_;
-  std::vector<Cell> cells_;
+  std::vector<std::uint32_t>& keys_;   // Morton key of each element in tree order
+  std::vector<PackedSegment>& order_;  // elements in tree order
+  std::vector<Vec3>& centres_;         // their centres (the midpoint), m
+  std::vector<double>& reach_;         // half length of an exact segment, else 0, m
+  std::vector<Cell>& cells_;
 };
 
 // Adds a cell's second-order expansion at every lane:
@@ -258,37 +354,29 @@ void traverse(const ElementTree& tree, const Vec3& lo, const Vec3& hi, double th
   }
 }
 
-// Target points in Morton order of their position in the points' bounding box (10 bits per
-// axis, ties by index), so that consecutive tiles are compact. Key and index share one 64-bit
-// word, so the sort compares integers.
-std::vector<std::uint32_t> mortonOrder(std::span<const Vec3> points) {
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const Vec3 extent = hi - lo;
-  const double size = std::max({extent.x, extent.y, extent.z, 1e-300});
-  const double scale = 1023.0 / size;
-  std::vector<std::uint64_t> keyed(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3 q = (points[i] - lo) * scale;
-    keyed[i] = mortonCode(static_cast<std::uint32_t>(q.x), static_cast<std::uint32_t>(q.y),
-                          static_cast<std::uint32_t>(q.z))
-                   << 32 |
-               static_cast<std::uint64_t>(i);
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(points.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i)
-    order[i] = static_cast<std::uint32_t>(keyed[i] & 0xffffffffu);
-  return order;
-}
-
 // Threads only from about 1e6 element-point terms per thread (biot_savart.cpp's threshold).
 constexpr double kMinTermsPerThread = 1048576.0;
 
 }  // namespace
+}  // namespace wake::detail
+
+namespace wake {
+
+struct SummationWorkspace::Buffers {
+  detail::TreeBuffers tree;
+  std::vector<std::uint32_t> order;
+  std::vector<detail::InteractionList> lists;
+  std::vector<std::int32_t> stack;
+};
+
+SummationWorkspace::SummationWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+SummationWorkspace::~SummationWorkspace() = default;
+SummationWorkspace::SummationWorkspace(SummationWorkspace&&) noexcept = default;
+SummationWorkspace& SummationWorkspace::operator=(SummationWorkspace&&) noexcept = default;
+
+}  // namespace wake
+
+namespace wake::detail {
 
 void treeSummation(std::span<const PackedSegment> elements, std::span<const Vec3> points,
                    std::span<Vec3> velocities, const TreeSummationOptions& options) {
@@ -298,20 +386,32 @@ void treeSummation(std::span<const PackedSegment> elements, std::span<const Vec3
   if (!(options.opening_angle >= 0.0 && options.opening_angle < 1.0)) {
     throw std::invalid_argument("treeSummation: opening angle must be in [0, 1)");
   }
+  if (points.size() > 0xffffffffu || elements.size() > 0xffffffffu) {
+    throw std::invalid_argument("treeSummation: more than 2^32 points or elements");
+  }
   if (points.empty()) return;
   if (elements.empty()) {
     std::fill(velocities.begin(), velocities.end(), Vec3{});
     return;
   }
-  const ElementTree tree(elements, options.exact_segment);
-  const std::vector<std::uint32_t> order = mortonOrder(points);
+  SummationWorkspace local;
+  SummationWorkspace::Buffers& work =
+      options.workspace ? options.workspace->buffers() : local.buffers();
+  const ElementTree tree(elements, options.exact_segment, work.tree);
+  // Targets in Morton order of their positions, so that consecutive tiles are compact.
+  sortedMortonWords(points, work.tree.words, work.tree.other);
+  std::vector<std::uint32_t>& order = work.order;
+  order.resize(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<std::uint32_t>(work.tree.words[i] & 0xffffffffu);
   const std::size_t n = points.size();
   const std::size_t tiles = (n + kTargetTile - 1) / kTargetTile;
 
   // Interaction lists first (serially: a few hundred cell visits per tile), so the thread count
   // can follow the actual work.
-  std::vector<InteractionList> lists(tiles);
-  std::vector<std::int32_t> stack;
+  std::vector<InteractionList>& lists = work.lists;
+  lists.resize(tiles);  // each list is cleared by traverse(), keeping its capacity
+  std::vector<std::int32_t>& stack = work.stack;
   double terms = 0;
   for (std::size_t t = 0; t < tiles; ++t) {
     const std::size_t begin = t * kTargetTile, end = std::min(n, begin + kTargetTile);

@@ -11,12 +11,16 @@
 // segment y + sigma t, sigma in [-1/2, 1/2], integrated exactly, adds alpha (x) t (x) t / 12 to
 // M2 (its sigma-moment of order 2) and nothing to M1. The regularised kernel is expanded as it
 // is (delta enters the derivatives), with the cell's delta^2 the |alpha|-weighted mean of its
-// elements' (exact when all share one core radius, as the filaments of one scene do).
+// elements'. That is exact when all share one core radius (the wake stages give every filament
+// the scene's core_radius); with mixed radii it adds an error of about
+// 1.5 |delta_j^2 - mean delta^2| / d^2 that theta does not control.
 //
 // Acceptance: a cell of radius r_c (largest |y - c|, plus |t| / 2 for exact segments) is expanded
 // for a tile of target points when r_c < theta * d, d the distance from c to the tile's bounding
-// box; the truncation error of one cell's contribution is then O(theta^3) of it. theta = 0
-// accepts nothing and sums every element directly.
+// box; the truncation error of one cell's contribution is then O(theta^3) of sum |alpha| / d^2.
+// Relative to a weak field the error can be larger: a cell holding a whole closed filament has
+// M0 = 0 and a dipole field, against which the error is O(theta^2) (the worst case is measured in
+// tests/vortex/vortex_tree_test.cpp). theta = 0 accepts nothing and sums every element directly.
 // Targets are sorted by Morton code and grouped into tiles of 64; every point of a tile sees the
 // same cells in the same order, so the result is bit-identical for any thread count.
 #pragma once
@@ -25,6 +29,7 @@
 
 #include "core/vec3.h"
 #include "vortex/element_tiles.h"
+#include "vortex/summation_workspace.h"
 
 namespace wake::detail {
 
@@ -32,6 +37,7 @@ struct TreeSummationOptions {
   bool exact_segment = false;  // elements are straight segments integrated exactly (anchor p_j)
   double opening_angle = 0.5;  // theta, in [0, 1)
   int threads = 0;             // OpenMP threads; 0 uses the OpenMP default
+  SummationWorkspace* workspace = nullptr;  // reused memory; null allocates for this call
 };
 
 // Writes into velocities[i] (m/s) the velocity induced at points[i] (m) by the elements; both

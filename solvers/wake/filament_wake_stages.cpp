@@ -20,6 +20,7 @@ struct FilamentWakeWork {
   std::vector<Vec3> saved_induced;  // last step's u', for steps that reuse it
   std::vector<Vec3> node_velocity, self_velocity;
   std::vector<std::uint8_t> wet, remove;
+  SummationWorkspace biot_savart;  // the tree's memory, reused every step
 };
 
 std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region) {
@@ -39,9 +40,9 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
 
 namespace {
 
-BiotSavartOptions biotSavartOptions(const WakeParameters& w) {
+BiotSavartOptions biotSavartOptions(const WakeParameters& w, SummationWorkspace& workspace) {
   return {w.exact_segment ? BiotSavartMethod::kExactSegment : BiotSavartMethod::kMidpoint, 0,
-          w.opening_angle};
+          w.opening_angle, &workspace};
 }
 
 void countFilaments(SimulationState& s) {
@@ -63,8 +64,8 @@ void synthesise(SimulationState& s, FilamentWakeWork& work) {
   }
   InducedVelocityField field;
   if (s.filaments.filamentCount() > 0)
-    field = [&s, options = biotSavartOptions(w)](std::span<const Vec3> points,
-                                                 std::span<Vec3> out) {
+    field = [&s, options = biotSavartOptions(w, work.biot_savart)](std::span<const Vec3> points,
+                                                                   std::span<Vec3> out) {
       inducedVelocity(s.filaments, points, out, options);
     };
   if (field && s.wake.evaluation_spacing > 0.0)
@@ -89,7 +90,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
                        work.scratch, s.fluid.induced_velocity);
   if (s.wake.self_induction) {
     work.self_velocity.resize(nodes.size());
-    inducedVelocity(fs, nodes, work.self_velocity, biotSavartOptions(s.wake));
+    inducedVelocity(fs, nodes, work.self_velocity, biotSavartOptions(s.wake, work.biot_savart));
   }
   // A vertex out of the liquid (above the local surface, below beta) has no SPH velocity; it
   // moves with the mean of its filament's wet vertices so the polygon stays together. A filament

@@ -23,6 +23,7 @@ struct VortexParticleWork {
   std::vector<Vec3> velocity;
   std::vector<std::uint8_t> wet, remove;
   std::vector<Mat3> gradient;
+  SummationWorkspace biot_savart;  // the tree's memory, reused every step
 };
 
 std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& separation,
@@ -102,9 +103,9 @@ void synthesise(SimulationState& s, VortexParticleWork& work) {
   }
   InducedVelocityField field;
   if (s.vortex_particles.size() > 0)
-    field = [&s](std::span<const Vec3> points, std::span<Vec3> out) {
+    field = [&s, &work](std::span<const Vec3> points, std::span<Vec3> out) {
       blobInducedVelocity(s.vortex_particles, points, s.wake.core_radius, out, 0,
-                          s.wake.opening_angle);
+                          s.wake.opening_angle, &work.biot_savart);
     };
   if (field && s.wake.evaluation_spacing > 0.0)
     field = gridInterpolated(std::move(field), s.wake.evaluation_spacing);

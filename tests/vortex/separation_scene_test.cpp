@@ -56,6 +56,20 @@ TEST(SeparationOnCylinder, TransposedBoundaryListsGiveTheQueriedPairs) {
   EXPECT_EQ(fallback.liquid_count, queried.liquid_count);
 }
 
+// A scene without obstacles (only tank walls): the fast path has nothing to transpose.
+TEST(SeparationOnCylinder, TransposedPathWithoutObstacles) {
+  const SceneConfig scene = loadSceneFile(test::scenePath("hydrostatic_quick"));
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 1);
+  sim.step();
+  SimulationState& s = sim.state();
+  s.fluid_grid.build(s.fluid.position);
+  s.boundary_grid.query(s.fluid.position, s.boundary_neighbours);
+  SeparationResult r;
+  detectSeparation(s, 0.0, r, true);
+  EXPECT_TRUE(r.points.empty());
+  EXPECT_EQ(r.neighbours.queryCount(), 0u);
+}
+
 TEST(SeparationOnCylinder, AngleHistogramAfterOneSecond) {
   const SceneConfig scene = loadSceneFile(test::scenePath("cylinder_static_quick"));
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
