@@ -227,6 +227,25 @@ def test_induced_velocity_through_the_tree_is_close_to_the_direct_sum():
         wake.induced_velocity(points, nodes, filaments, opening_angle=1.0)
 
 
+def test_induced_velocity_honours_segment_flags():
+    nodes = ring(1.0, 12)
+    points = np.array([[0.2, 0.1, 0.3], [0.0, 0.0, 1.0], [1.5, 0.0, 0.0]])
+    fil = [(0, 12, 1.3, 0.1)]
+    full = wake.induced_velocity(points, nodes, fil)
+    np.testing.assert_array_equal(wake.induced_velocity(points, nodes, fil, segment_enabled=np.ones(12)), full)
+    assert np.all(wake.induced_velocity(points, nodes, fil, segment_enabled=np.zeros(12)) == 0)
+    # Segment 3 (node 3 -> 4) off: the full field minus that segment's midpoint term (Eq. 10).
+    flags = np.ones(12, dtype=np.uint8)
+    flags[3] = 0
+    a, b = nodes[3], nodes[4]
+    r = points - 0.5 * (a + b)
+    one = 1.3 / (4 * np.pi) * np.cross(b - a, r) / ((r * r).sum(1) + 0.1**2)[:, None] ** 1.5
+    np.testing.assert_allclose(wake.induced_velocity(points, nodes, fil, segment_enabled=flags), full - one,
+                               rtol=1e-12, atol=1e-15)
+    with pytest.raises(ValueError, match="segment_enabled must have shape"):
+        wake.induced_velocity(points, nodes, fil, segment_enabled=np.ones(5))
+
+
 def test_induced_velocity_rejects_bad_input():
     nodes = ring(1.0, 8)
     good = [(0, 8, 1.0, 0.1)]
