@@ -15,14 +15,15 @@
 // the scene's core_radius); with mixed radii it adds an error of about
 // 1.5 |delta_j^2 - mean delta^2| / d^2 that theta does not control.
 //
-// Acceptance: a cell of radius r_c (largest |y - c|, plus |t| / 2 for exact segments) is expanded
-// for a tile of target points when r_c < theta * d, d the distance from c to the tile's bounding
-// box; the truncation error of one cell's contribution is then O(theta^3) of sum |alpha| / d^2.
-// Relative to a weak field the error can be larger: a cell holding a whole closed filament has
-// M0 = 0 and a dipole field, against which the error is O(theta^2) (the worst case is measured in
-// tests/vortex/vortex_tree_test.cpp). theta = 0 accepts nothing and sums every element directly.
-// Targets are sorted by Morton code and grouped into tiles of 64; every point of a tile sees the
-// same cells in the same order, so the result is bit-identical for any thread count.
+// Acceptance: a cell of radius r_c (a bound on |y - c| + |t| / 2 over its elements, t = 0 for
+// points and midpoint-rule segments) is expanded for a tile of target points when
+// r_c < theta * d, d the distance from c to the tile's bounding box; the truncation error of one
+// cell's contribution is then O(theta^3) of sum |alpha| / d^2. Relative to a weak field the error
+// can be larger: a cell holding a whole closed filament has M0 = 0 and a dipole field, against
+// which the error is O(theta^2) (the worst case is measured in tests/vortex/vortex_tree_test.cpp).
+// theta = 0 accepts nothing and sums every element directly. Targets are sorted by Morton code and
+// grouped into tiles of 64; every point of a tile sees the same cells in the same order, so the
+// result is bit-identical for any thread count.
 #pragma once
 
 #include <span>
