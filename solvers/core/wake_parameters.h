@@ -25,8 +25,9 @@ struct WakeParameters {
   // d0, m: a section takes the obstacle particles within d0 of plane alpha; the alpha-slabs of an
   // emission event are 2 d0 wide. Scene default: half the first obstacle's boundary spacing.
   double section_half_width = 0.0;
-  // m: filament vertices are placed this far off the wall along the boundary particles' outward
-  // normals (0: on the section particles themselves, Fig. 3 literally). Scene default: 0.
+  // m: filament vertices are placed this far off the wall along the horizontal part of the
+  // boundary particles' outward normals (0: on the section particles themselves, Fig. 3
+  // literally; cap particles with nearly vertical normals stay on the wall). Scene default: 0.
   double vertex_offset = 0.0;
   // m: width of the alpha-slabs an emission event bins the separation points into (at most one
   // filament per slab). Scene default: max(2 d0, 2 delta). 2 d0 is the paper's literal reading;

@@ -71,11 +71,21 @@ bool sampleFilament(const SimulationState& state, const SeparationResult& separa
   points.reserve(section.size());
   for (const std::uint32_t k : section) points.push_back(b.position[k]);
   const double beta = sectionSurfaceHeight(points, state.fluid, state.fluid_grid, scratch);
-  // Vertices sit vertex_offset along the outward normal off the wall: the shed shear layer lies
-  // in the liquid, and on the wall a vertex only creeps with the near-wall liquid.
+  // Vertices sit vertex_offset off the wall along the horizontal part of the outward normal: the
+  // shed shear layer lies in the liquid, and on the wall a vertex only creeps with the near-wall
+  // liquid. Horizontal, because an offset along a bottom or top cap's normal would put the
+  // vertex into the floor or above the surface; where the normal is nearly vertical (its
+  // horizontal part below 0.3) the vertex stays on the wall.
+  const double g = norm(state.sph.gravity);
+  const Vec3 up = g > 0.0 ? state.sph.gravity / -g : Vec3{0.0, 0.0, 1.0};
   std::vector<Vec3> below;
-  for (std::size_t k = 0; k < section.size(); ++k)
-    if (points[k].z < beta) below.push_back(points[k] + b.normal[section[k]] * w.vertex_offset);
+  for (std::size_t k = 0; k < section.size(); ++k) {
+    if (!(points[k].z < beta)) continue;
+    const Vec3 n = b.normal[section[k]];
+    const Vec3 across = n - up * dot(n, up);
+    const double length = norm(across);
+    below.push_back(length > 0.3 ? points[k] + across * (w.vertex_offset / length) : points[k]);
+  }
   if (below.size() < 3) return false;
 
   const Vec3 xs = b.position[s];

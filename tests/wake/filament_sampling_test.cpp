@@ -173,6 +173,36 @@ INSTANTIATE_TEST_SUITE_P(Orderings, HalfSubmergedCylinder,
 // With thinning (node_spacing 0.25 m, as the scene loader's default max(delta, 2 d0) would give
 // for coarser sections): the nodes are a subset of the section particles below beta, s among
 // them, segments no longer than 0.25 m except the one switched-off jump across the top.
+// vertex_offset moves a vertex along the horizontal part of its wall normal only: the sides' 20
+// vertices move radially out by exactly the offset at their own height; the 9 on the bottom cap
+// (normal -z) stay where they are instead of going into the floor.
+TEST(FilamentSampling, VertexOffsetIsHorizontalAndKeepsCapVerticesOnTheWall) {
+  auto state = halfSubmergedCylinder(WakeParameters::Ordering::kAngle);
+  state->wake.vertex_offset = 0.1;
+  SeparationResult sep;
+  detectSeparation(*state, 0.0, sep);
+  FilamentSet out;
+  NeighbourLists scratch;
+  ASSERT_TRUE(sampleFilament(*state, sep, ringSlot(4, 8), out, scratch));
+  const auto nodes = out.nodes(0);
+  ASSERT_EQ(nodes.size(), 29u);
+  int side = 0, cap = 0;
+  for (const Vec3& p : nodes) {
+    const double r = std::hypot(p.x, p.y);
+    EXPECT_GE(p.z, 0.0);
+    if (std::abs(r - (kRadius + 0.1)) < 1e-12) {
+      ++side;
+      EXPECT_NEAR(std::remainder(p.z, kSpacing), 0.0, 1e-12);  // a ring level: moved horizontally
+    } else {
+      ++cap;
+      EXPECT_EQ(p.z, 0.0);
+      EXPECT_LE(r, 0.4 + 1e-12);
+    }
+  }
+  EXPECT_EQ(side, 20);
+  EXPECT_EQ(cap, 9);
+}
+
 TEST(FilamentSampling, ThinnedSectionKeepsTheOneGapAcrossTheTop) {
   auto state = halfSubmergedCylinder(WakeParameters::Ordering::kAngle);
   state->wake.node_spacing = 0.25;
