@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "boundary/cylinder_mesh.h"
 #include "boundary/mesh_sampler.h"
@@ -205,6 +206,11 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   state->next_emission_time = 1.0 / scene.wake.emission_frequency;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
+  for (int a = 0; a < 3; ++a) {
+    constexpr double kOpen = std::numeric_limits<double>::infinity();
+    state->tank_interior.min[a] = scene.tank.open[2 * a] ? -kOpen : scene.tank.min[a];
+    state->tank_interior.max[a] = scene.tank.open[2 * a + 1] ? kOpen : scene.tank.max[a];
+  }
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, geometry ? &geometry->emplace_back() : nullptr),

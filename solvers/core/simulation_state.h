@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +72,13 @@ struct SimulationState {
   WakeParameters wake;                       // read by the wake synthesis variants
   CubicSplineKernel kernel;
   Domain domain;
+  // The tank's inner faces (m); an open face (inflow, outflow, the top) lies at infinity. Filament
+  // vertices are kept inside it (wake/solid_constraint.h). Default: no walls.
+  Domain tank_interior{
+      {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+       -std::numeric_limits<double>::infinity()},
+      {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+       std::numeric_limits<double>::infinity()}};
 
   FluidParticles fluid;
   BoundaryParticles boundary;

@@ -97,6 +97,16 @@ struct WakeParameters {
   // 3-4x cheaper on the paper bunny's (README).
   double opening_angle = 0.5;
 
+  // Filament variants: the alive filaments hold at most node_budget x (liquid particles in Cv)
+  // nodes; beyond that the oldest filaments are removed first (0: no bound, the paper: removed
+  // only on leaving Cv). Why a bound: a section loop is born around the obstacle and can leave
+  // only past its downstream end, through liquid the body slows to 0.2-0.6 v0, stretching as it
+  // goes; on the paper bunny the population grew linearly (475 filaments, 57,000 nodes after
+  // 10 s, 5x the liquid in Cv) and wake synthesis from 0.11 to 0.9 of the WCSPH step. The liquid
+  // in Cv carries u' at its particles, so vortex elements beyond its particle count add cost
+  // faster than they add resolved structure; the oldest loops are the most stretched ones.
+  double node_budget = 1.0;
+
   // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
   // the artificial dissipation term, s.
   double vortex_half_life = 1.0;

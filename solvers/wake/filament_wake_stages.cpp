@@ -1,5 +1,6 @@
 #include "wake/filament_wake_stages.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/simulation_state.h"
@@ -8,6 +9,7 @@
 #include "wake/grid_interpolated_field.h"
 #include "wake/induced_velocity_superposition.h"
 #include "wake/liquid_velocity_sampling.h"
+#include "wake/solid_constraint.h"
 #include "wake/wake_region.h"
 #include "wake/wake_step.h"
 
@@ -21,6 +23,7 @@ struct FilamentWakeWork {
   std::vector<Vec3> node_velocity, self_velocity;
   std::vector<std::uint8_t> wet, remove;
   SummationWorkspace biot_savart;  // the tree's memory, reused every step
+  SolidConstraint solids;          // keeps vertices out of walls and obstacles
 };
 
 std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region) {
@@ -36,6 +39,22 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
   }
   if (removed) filaments.removeIf(remove);
   return removed;
+}
+
+std::size_t enforceNodeBudget(FilamentSet& filaments, double nodes_per_liquid,
+                              std::size_t liquid_in_region) {
+  if (!(nodes_per_liquid > 0.0)) return 0;
+  const double budget = nodes_per_liquid * static_cast<double>(liquid_in_region);
+  // Filaments are appended in emission order and removals keep the order, so index 0 is the
+  // oldest: drop from the front until the rest fits.
+  std::size_t total = filaments.nodeCount(), drop = 0;
+  while (drop < filaments.filamentCount() && static_cast<double>(total) > budget)
+    total -= filaments.filament(drop++).node_count;
+  if (drop == 0) return 0;
+  std::vector<std::uint8_t> remove(filaments.filamentCount(), 0);
+  std::fill_n(remove.begin(), drop, std::uint8_t{1});
+  filaments.removeIf(remove);
+  return drop;
 }
 
 namespace {
@@ -119,6 +138,9 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   fs.removeIf(work.remove);
   removeFilamentsOutside(fs, s.wake_region);
   if (s.wake.node_spacing > 0.0) fs.refine(s.wake.node_spacing);
+  // After refining: a node put on the chord between two vertices on a curved face lies inside it.
+  work.solids.apply(fs.nodes(), s);
+  enforceNodeBudget(fs, s.wake.node_budget, s.wake_diagnostics.liquid_in_region);
   countFilaments(s);
 }
 

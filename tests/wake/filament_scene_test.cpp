@@ -4,8 +4,11 @@
 // starting at or after each k / f (k >= 1), none in between; the alive filaments' centroids stay
 // inside Cv; the per-step diagnostics match state.filaments; a filament moved out of Cv is
 // removed (by removeFilamentsOutside directly, and by the advection stage of the next step).
+// Second test: no vertex ever lies in the floor or in the cylinder (solid_constraint.h), and the
+// alive nodes never exceed node_budget x the liquid in Cv, the oldest filaments going first.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -98,6 +101,67 @@ TEST(FilamentScene, EmissionTimingRegionAndDiagnostics) {
     s.filaments.nodes()[k].x = cv.max.x + 100.0;
   sim.step();
   for (const Vec3& p : s.filaments.nodes()) ASSERT_LT(p.x, cv.max.x + 50.0);
+}
+
+// Steps the low-Re cylinder 250 times with the given node budget; checks the budget every
+// step; returns the lowest vertex z, the smallest distance from the cylinder's axis (radius
+// 0.5 m about x = 5, y = 4) of the vertices above its bottom cap, and the final node count and
+// liquid in Cv.
+struct BudgetRun {
+  double lowest = 1e9, closest = 1e9;
+  std::size_t nodes = 0, liquid_in_region = 0;
+};
+
+constexpr double kAboveCap = 0.1;  // m, above the bottom cap's samples (spacing 0.125 m)
+
+BudgetRun runWithBudget(double budget) {
+  std::ifstream in(test::scenePath("cylinder_static_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["wake"] = {
+      {"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}, {"node_budget", budget}};
+  Simulation sim(parseScene(doc, test::scenePath("cylinder_static_quick")), "filament",
+                 makeDefaultRegistry(), 1);
+  SimulationState& s = sim.state();
+  BudgetRun r;
+  for (int step = 0; step < 250; ++step) {
+    sim.step();
+    const WakeDiagnostics& d = s.wake_diagnostics;
+    if (budget > 0.0) {
+      EXPECT_LE(static_cast<double>(d.filament_nodes),
+                budget * static_cast<double>(d.liquid_in_region))
+          << "step " << step;
+    }
+    for (const Vec3& p : s.filaments.nodes()) {
+      r.lowest = std::min(r.lowest, p.z);
+      // A section's bottom line lies on the cylinder's bottom cap (Fig. 3), which stands on the
+      // floor: those vertices stay in that contact face. Above it none may be inside.
+      if (p.z > kAboveCap) r.closest = std::min(r.closest, std::hypot(p.x - 5.0, p.y - 4.0));
+    }
+  }
+  r.nodes = s.filaments.nodeCount();
+  r.liquid_in_region = s.wake_diagnostics.liquid_in_region;
+  return r;
+}
+
+TEST(FilamentScene, VerticesStayOutOfSolidsAndWithinTheNodeBudget) {
+  // 0.05 nodes per liquid particle in Cv (a few hundred nodes) binds within the 1.2 s; 0 = none.
+  constexpr double kBudget = 0.05;
+  const BudgetRun bounded = runWithBudget(kBudget), free = runWithBudget(0.0);
+  std::printf(
+      "budget %.2f: %zu nodes (bound %.0f); unbounded: %zu nodes; lowest vertex z = "
+      "%.4f / %.4f m, closest to the cylinder axis %.4f / %.4f m\n",
+      kBudget, bounded.nodes, kBudget * static_cast<double>(bounded.liquid_in_region), free.nodes,
+      bounded.lowest, free.lowest, bounded.closest, free.closest);
+  EXPECT_GT(static_cast<double>(free.nodes),
+            kBudget * static_cast<double>(bounded.liquid_in_region));  // the bound did bind
+  EXPECT_GT(bounded.nodes, 0u);
+  // A vertex put back onto a sample's tangent plane (samples 0.125 m apart) lies inside the true
+  // circle by at most about the sagitta of half a spacing, (0.0625)^2 / (2 R) = 4 mm. Before the
+  // constraint, vertices sank into the floor and refinement put nodes on chords 6 cm inside.
+  for (const BudgetRun& r : {bounded, free}) {
+    EXPECT_GE(r.lowest, 0.0);
+    EXPECT_GE(r.closest, 0.5 - 0.005);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,144 @@
+// Filament vertices are kept out of solids (wake/solid_constraint.h) and the filaments' node
+// budget (WakeParameters::node_budget). Hand-built state: a tank floor at z = 0 (walls only below,
+// every other face open) and a vertical cylinder obstacle of radius R = 0.5 m at the origin,
+// sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing 0.1 m.
+// Exact answers: a point below the floor goes to z = 0 with x, y kept; a point inside the
+// cylinder within reach of its wall (twice the ring spacing, 0.098 m) goes radially onto the
+// sampled face, i.e.
+// to within the chord sagitta R (1 - cos(pi / 64)) = 6e-4 m of radius R; points outside both
+// stay bit-identical.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "core/filament_set.h"
+#include "core/simulation_state.h"
+#include "wake/filament_wake_stages.h"
+#include "wake/solid_constraint.h"
+
+namespace wake {
+namespace {
+
+constexpr double kRadius = 0.5, kSpacing = 0.1;
+
+std::unique_ptr<SimulationState> floorAndCylinder() {
+  SphParameters sph;
+  sph.support_radius = 2.0 * kSpacing;
+  sph.spacing = kSpacing;
+  const Domain box{{-2.0, -2.0, -0.5}, {2.0, 2.0, 2.0}};
+  auto s = std::make_unique<SimulationState>(sph, TimeStepParameters{}, box, box);
+  s->tank_interior.min.z = 0.0;  // only the floor is a wall
+  for (int k = 0; k <= 20; ++k)
+    for (int j = 0; j < 64; ++j) {
+      const double a = 2.0 * std::numbers::pi * j / 64;
+      s->boundary.add({kRadius * std::cos(a), kRadius * std::sin(a), 0.05 * k},
+                      {std::cos(a), std::sin(a), 0.0}, 1);
+    }
+  return s;
+}
+
+double radius(const Vec3& x) {
+  return std::hypot(x.x, x.y);
+}
+
+TEST(SolidConstraint, ClampsBelowTheFloorAndPushesOutOfTheObstacle) {
+  auto s = floorAndCylinder();
+  std::vector<Vec3> p{
+      {1.5, 0.3, -0.07},                                  // below the floor, far from the body
+      {0.45 * std::cos(0.3), 0.45 * std::sin(0.3), 0.5},  // 5 cm inside the cylinder
+      {0.42 * std::cos(2.0), 0.42 * std::sin(2.0), 0.8},  // 8 cm inside
+      {1.0, -1.0, 0.5},                                   // in the liquid
+      {0.55, 0.0, 0.3},                                   // 5 cm outside the wall
+  };
+  const std::vector<Vec3> before = p;
+  SolidConstraint c;
+  EXPECT_EQ(c.apply(p, *s), 3u);
+  EXPECT_EQ(p[0].z, 0.0);
+  EXPECT_EQ(p[0].x, 1.5);
+  EXPECT_EQ(p[0].y, 0.3);
+  for (int k : {1, 2}) {
+    EXPECT_NEAR(radius(p[k]), kRadius, 1e-3) << k;
+    EXPECT_EQ(p[k].z, before[k].z) << k;  // the cylinder's normals are horizontal
+    // Moved along the nearest particle's normal: the angle changes by at most half the angular
+    // spacing of a ring.
+    EXPECT_NEAR(std::atan2(p[k].y, p[k].x), std::atan2(before[k].y, before[k].x),
+                std::numbers::pi / 64 + 1e-12)
+        << k;
+  }
+  for (int k : {3, 4}) {
+    EXPECT_EQ(p[k].x, before[k].x);
+    EXPECT_EQ(p[k].y, before[k].y);
+    EXPECT_EQ(p[k].z, before[k].z);
+  }
+  EXPECT_NEAR(c.reach(), 2.0 * 2.0 * kRadius * std::sin(std::numbers::pi / 64), 1e-12);
+  // Applying it again changes nothing (already on the faces, within rounding).
+  std::vector<Vec3> again = p;
+  c.apply(again, *s);
+  for (std::size_t k = 0; k < p.size(); ++k) EXPECT_NEAR(norm(again[k] - p[k]), 0.0, 1e-12);
+}
+
+TEST(SolidConstraint, FollowsAMovingObstacle) {
+  auto s = floorAndCylinder();
+  // The cylinder is a moving body whose reference placement is 0.5 m upstream (-x) of where it
+  // starts: the map is built in the reference frame and must be shifted by the body's offset.
+  std::vector<Vec3> reference = s->boundary.position;
+  for (Vec3& x : reference) x.x -= 0.5;
+  s->moving_bodies.push_back({1, 0, reference.size(), reference, PrescribedPath::rest()});
+  SolidConstraint c;
+  std::vector<Vec3> p{{0.95, 0.0, 0.5}, {0.45, 0.0, 0.5}};
+  EXPECT_EQ(c.apply(p, *s), 1u);  // the first is outside, the second 5 cm inside
+  EXPECT_EQ(p[0].x, 0.95);
+  EXPECT_NEAR(p[1].x, kRadius, 1e-3);
+  // The body moves on by 0.5 m along x: now the first point is inside.
+  for (Vec3& x : s->boundary.position) x.x += 0.5;
+  p = {{0.95, 0.0, 0.5}};
+  EXPECT_EQ(c.apply(p, *s), 1u);
+  EXPECT_NEAR(p[0].x, 1.0, 1e-3);
+}
+
+TEST(SolidConstraint, NoObstacleNoWallNothingMoves) {
+  SphParameters sph;
+  sph.support_radius = 0.2;
+  sph.spacing = 0.1;
+  const Domain box{{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}};
+  SimulationState s(sph, TimeStepParameters{}, box, box);
+  std::vector<Vec3> p{{0.0, 0.0, -0.9}, {5.0, 5.0, 5.0}};  // outside the domain too: no walls
+  SolidConstraint c;
+  EXPECT_EQ(c.apply(p, s), 0u);
+  EXPECT_EQ(p[1].x, 5.0);
+}
+
+// A closed ring of `n` nodes, radius 1 m, at height z.
+std::vector<Vec3> ring(int n, double z) {
+  std::vector<Vec3> nodes;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / n;
+    nodes.push_back({std::cos(a), std::sin(a), z});
+  }
+  return nodes;
+}
+
+TEST(NodeBudget, RemovesTheOldestFilamentsUntilTheRestFit) {
+  // 5 filaments of 10, 20, 30, 40, 50 nodes = 150 nodes.
+  FilamentSet fs;
+  for (int f = 0; f < 5; ++f) fs.add(ring(10 * (f + 1), f), 0.1 * (f + 1), 0.05);  // Gamma: age tag
+  ASSERT_EQ(fs.nodeCount(), 150u);
+  EXPECT_EQ(enforceNodeBudget(fs, 0.0, 10), 0u);   // 0: no bound
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 150), 0u);  // exactly at the budget: kept
+  // Budget 0.5 x 250 = 125: dropping the oldest (10 nodes) leaves 140, then 120 fits.
+  EXPECT_EQ(enforceNodeBudget(fs, 0.5, 250), 2u);
+  ASSERT_EQ(fs.filamentCount(), 3u);
+  EXPECT_EQ(fs.nodeCount(), 120u);
+  EXPECT_DOUBLE_EQ(fs.filament(0).circulation, 0.3);  // the third-born is now the oldest
+  EXPECT_EQ(fs.filament(0).first_node, 0u);
+  // A budget below the newest filament's size removes all.
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10), 3u);
+  EXPECT_EQ(fs.filamentCount(), 0u);
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10), 0u);
+}
+
+}  // namespace
+}  // namespace wake
