@@ -100,6 +100,9 @@ void readWake(JsonReader r, SceneConfig& s) {
   w.evaluation_spacing = r.number("evaluation_spacing", w.evaluation_spacing, Range::nonNegative());
   w.opening_angle = r.number("opening_angle", w.opening_angle, {0.0, 1.0, false, true});
   w.node_budget = r.number("node_budget", w.node_budget, Range::nonNegative());
+  w.budget_removal = r.choice("budget_removal", "longest", {"longest", "oldest"}) == "oldest"
+                         ? WakeParameters::BudgetRemoval::kOldest
+                         : WakeParameters::BudgetRemoval::kLongest;
   w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
   r.rejectUnknownKeys();
   if (!(norm(s.flow_velocity) > 0.0))

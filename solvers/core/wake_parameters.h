@@ -98,14 +98,21 @@ struct WakeParameters {
   double opening_angle = 0.5;
 
   // Filament variants: the alive filaments hold at most node_budget x (liquid particles in Cv)
-  // nodes; beyond that the oldest filaments are removed first (0: no bound, the paper: removed
-  // only on leaving Cv). Why a bound: a section loop is born around the obstacle and can leave
-  // only past its downstream end, through liquid the body slows to 0.2-0.6 v0, stretching as it
-  // goes; on the paper bunny the population grew linearly (475 filaments, 57,000 nodes after
-  // 10 s, 5x the liquid in Cv) and wake synthesis from 0.11 to 0.9 of the WCSPH step. The liquid
-  // in Cv carries u' at its particles, so vortex elements beyond its particle count add cost
-  // faster than they add resolved structure; the oldest loops are the most stretched ones.
+  // nodes; beyond that filaments are removed in budget_removal's order (0: no bound, the paper:
+  // removed only on leaving Cv). Why a bound: a section loop is born around the obstacle and
+  // can leave only past its downstream end, through liquid the body slows to 0.2-0.6 v0,
+  // stretching as it goes; on the paper bunny the population grew linearly (482 filaments,
+  // 64,500 nodes after 10 s, 5.5x the liquid in Cv) and wake synthesis from 0.10 to 1.0 of the
+  // WCSPH step. The liquid in Cv carries u' at its particles, so vortex elements beyond its
+  // particle count add cost faster than they add resolved structure.
   double node_budget = 1.0;
+  // Which filaments go first when the budget is exceeded.
+  //  kOldest: in emission order (the ones that have travelled farthest downstream).
+  //  kLongest: most nodes first (the most stretched, mostly loops still around the body). The
+  //    default: on the paper bunny at 10 s it keeps loops to 8 m behind the body (90th
+  //    percentile of the nodes 5.4 m behind its back) where kOldest keeps them within 0.5 m.
+  enum class BudgetRemoval { kOldest, kLongest };
+  BudgetRemoval budget_removal = BudgetRemoval::kLongest;
 
   // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
   // the artificial dissipation term, s.

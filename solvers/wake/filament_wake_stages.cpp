@@ -42,17 +42,24 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
 }
 
 std::size_t enforceNodeBudget(FilamentSet& filaments, double nodes_per_liquid,
-                              std::size_t liquid_in_region) {
+                              std::size_t liquid_in_region, WakeParameters::BudgetRemoval order) {
   if (!(nodes_per_liquid > 0.0)) return 0;
   const double budget = nodes_per_liquid * static_cast<double>(liquid_in_region);
-  // Filaments are appended in emission order and removals keep the order, so index 0 is the
-  // oldest: drop from the front until the rest fits.
-  std::size_t total = filaments.nodeCount(), drop = 0;
-  while (drop < filaments.filamentCount() && static_cast<double>(total) > budget)
-    total -= filaments.filament(drop++).node_count;
-  if (drop == 0) return 0;
+  if (static_cast<double>(filaments.nodeCount()) <= budget) return 0;
+  // Filaments are appended in emission order and removals keep the order, so index order is age
+  // order, oldest first. kLongest: by node count, ties oldest first (stable sort).
+  std::vector<std::size_t> order_of(filaments.filamentCount());
+  for (std::size_t f = 0; f < order_of.size(); ++f) order_of[f] = f;
+  if (order == WakeParameters::BudgetRemoval::kLongest)
+    std::stable_sort(order_of.begin(), order_of.end(), [&](std::size_t a, std::size_t b) {
+      return filaments.filament(a).node_count > filaments.filament(b).node_count;
+    });
   std::vector<std::uint8_t> remove(filaments.filamentCount(), 0);
-  std::fill_n(remove.begin(), drop, std::uint8_t{1});
+  std::size_t total = filaments.nodeCount(), drop = 0;
+  while (drop < order_of.size() && static_cast<double>(total) > budget) {
+    total -= filaments.filament(order_of[drop]).node_count;
+    remove[order_of[drop++]] = 1;
+  }
   filaments.removeIf(remove);
   return drop;
 }
@@ -140,7 +147,8 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   if (s.wake.node_spacing > 0.0) fs.refine(s.wake.node_spacing);
   // After refining: a node put on the chord between two vertices on a curved face lies inside it.
   work.solids.apply(fs.nodes(), s);
-  enforceNodeBudget(fs, s.wake.node_budget, s.wake_diagnostics.liquid_in_region);
+  enforceNodeBudget(fs, s.wake.node_budget, s.wake_diagnostics.liquid_in_region,
+                    s.wake.budget_removal);
   countFilaments(s);
 }
 

@@ -1,8 +1,8 @@
 // Filament vertices are kept out of solids (wake/solid_constraint.h) and the filaments' node
-// budget (WakeParameters::node_budget). Hand-built state: a tank floor at z = 0 (walls only below,
-// every other face open) and a vertical cylinder obstacle of radius R = 0.5 m at the origin,
-// sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing 0.1 m.
-// Exact answers: a point below the floor goes to z = 0 with x, y kept; a point inside the
+// budget (WakeParameters::node_budget, both removal orders). Hand-built state: a tank floor at z =
+// 0 (walls only below, every other face open) and a vertical cylinder obstacle of radius R = 0.5 m
+// at the origin, sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing
+// 0.1 m. Exact answers: a point below the floor goes to z = 0 with x, y kept; a point inside the
 // cylinder within reach of its wall (twice the ring spacing, 0.098 m) goes radially onto the
 // sampled face, i.e.
 // to within the chord sagitta R (1 - cos(pi / 64)) = 6e-4 m of radius R; points outside both
@@ -121,23 +121,52 @@ std::vector<Vec3> ring(int n, double z) {
   return nodes;
 }
 
-TEST(NodeBudget, RemovesTheOldestFilamentsUntilTheRestFit) {
-  // 5 filaments of 10, 20, 30, 40, 50 nodes = 150 nodes.
+// 5 filaments born in this order with 30, 10, 50, 20, 40 nodes = 150; Gamma tags them 1..5.
+FilamentSet fiveFilaments() {
   FilamentSet fs;
-  for (int f = 0; f < 5; ++f) fs.add(ring(10 * (f + 1), f), 0.1 * (f + 1), 0.05);  // Gamma: age tag
+  const int counts[] = {30, 10, 50, 20, 40};
+  for (int f = 0; f < 5; ++f) fs.add(ring(counts[f], f), f + 1.0, 0.05);
+  return fs;
+}
+
+std::vector<double> tags(const FilamentSet& fs) {
+  std::vector<double> out;
+  for (const Filament& f : fs.filaments()) out.push_back(f.circulation);
+  return out;
+}
+
+TEST(NodeBudget, RemovesTheOldestFilamentsUntilTheRestFit) {
+  using R = WakeParameters::BudgetRemoval;
+  FilamentSet fs = fiveFilaments();
   ASSERT_EQ(fs.nodeCount(), 150u);
-  EXPECT_EQ(enforceNodeBudget(fs, 0.0, 10), 0u);   // 0: no bound
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 150), 0u);  // exactly at the budget: kept
-  // Budget 0.5 x 250 = 125: dropping the oldest (10 nodes) leaves 140, then 120 fits.
-  EXPECT_EQ(enforceNodeBudget(fs, 0.5, 250), 2u);
-  ASSERT_EQ(fs.filamentCount(), 3u);
-  EXPECT_EQ(fs.nodeCount(), 120u);
-  EXPECT_DOUBLE_EQ(fs.filament(0).circulation, 0.3);  // the third-born is now the oldest
+  EXPECT_EQ(enforceNodeBudget(fs, 0.0, 10, R::kOldest), 0u);   // 0: no bound
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 150, R::kOldest), 0u);  // exactly at the budget: kept
+  // Budget 0.5 x 200 = 100: dropping the oldest (30) leaves 120, the next (10) 110, then 50: 60.
+  EXPECT_EQ(enforceNodeBudget(fs, 0.5, 200, R::kOldest), 3u);
+  EXPECT_EQ(fs.nodeCount(), 60u);
+  EXPECT_EQ(tags(fs), (std::vector<double>{4.0, 5.0}));
   EXPECT_EQ(fs.filament(0).first_node, 0u);
   // A budget below the newest filament's size removes all.
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10), 3u);
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10, R::kOldest), 2u);
   EXPECT_EQ(fs.filamentCount(), 0u);
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10), 0u);
+}
+
+TEST(NodeBudget, RemovesTheLongestFilamentsFirstKeepingTheRestInOrder) {
+  using R = WakeParameters::BudgetRemoval;
+  FilamentSet fs = fiveFilaments();
+  // Budget 100: the longest (50) leaves 100, which fits.
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 100, R::kLongest), 1u);
+  EXPECT_EQ(tags(fs), (std::vector<double>{1.0, 2.0, 4.0, 5.0}));
+  // Budget 45: 40 goes (60 left), then 30 (30 left).
+  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 45, R::kLongest), 2u);
+  EXPECT_EQ(tags(fs), (std::vector<double>{2.0, 4.0}));
+  EXPECT_EQ(fs.nodeCount(), 30u);
+  // Ties go oldest first: two of 20 nodes, budget 25 removes the older one (born first).
+  FilamentSet tie;
+  tie.add(ring(20, 0), 1.0, 0.05);
+  tie.add(ring(20, 1), 2.0, 0.05);
+  EXPECT_EQ(enforceNodeBudget(tie, 1.0, 25, R::kLongest), 1u);
+  EXPECT_EQ(tags(tie), (std::vector<double>{2.0}));
 }
 
 }  // namespace
