@@ -11,6 +11,7 @@
 #include "wake/induced_velocity_superposition.h"
 #include "wake/liquid_velocity_sampling.h"
 #include "wake/shed_circulation.h"
+#include "wake/solid_constraint.h"
 #include "wake/wake_step.h"
 
 namespace wake {
@@ -24,6 +25,7 @@ struct VortexParticleWork {
   std::vector<std::uint8_t> wet, remove;
   std::vector<Mat3> gradient;
   SummationWorkspace biot_savart;  // the tree's memory, reused every step
+  SolidConstraint solids;          // keeps particles out of walls and obstacles
 };
 
 std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& separation,
@@ -133,10 +135,14 @@ void advect(SimulationState& s, VortexParticleWork& work) {
   stretchVorticity(vp, work.gradient, s.dt);
   dissipateVorticity(vp, s.wake.vortex_half_life, s.dt);
   work.remove.assign(n, 0);
-  for (std::size_t p = 0; p < n; ++p) {
-    vp.position[p] += work.velocity[p] * s.dt;
+  for (std::size_t p = 0; p < n; ++p) vp.position[p] += work.velocity[p] * s.dt;
+  // Out of the solids, as for filament vertices (the velocity less u' carries particles into
+  // walls). Inside a wall the few liquid neighbours left make the corrected velocity gradient
+  // ill-conditioned and the stretching exp(G dt) runaway: on the paper bunny, particles 0.1 m
+  // inside the body reached |omega| 160 1/s (median 0.04) and the run blew up at t = 4.6 s.
+  work.solids.apply(vp.position, s);
+  for (std::size_t p = 0; p < n; ++p)
     work.remove[p] = (!work.wet[p] || !s.wake_region.contains(vp.position[p])) ? 1 : 0;
-  }
   vp.removeIf(work.remove);
   countParticles(s);
 }

@@ -18,6 +18,7 @@
 #include "core/simulation_state.h"
 #include "wake/filament_wake_stages.h"
 #include "wake/solid_constraint.h"
+#include "wake/vortex_particle_stages.h"
 
 namespace wake {
 namespace {
@@ -109,6 +110,50 @@ TEST(SolidConstraint, NoObstacleNoWallNothingMoves) {
   SolidConstraint c;
   EXPECT_EQ(c.apply(p, s), 0u);
   EXPECT_EQ(p[1].x, 5.0);
+}
+
+// The advection stages apply the constraint. Still liquid (0.1 m lattice, z in [0.05, 0.95])
+// on a floor at z = 0 whose stored u' is +1 m/s up everywhere: the velocity a wake element moves
+// with, v - u', is then 1 m/s down, and one step of dt = 0.1 s from z = 0.05 m would end 5 cm
+// below the floor; kept out, it ends exactly on it.
+std::unique_ptr<SimulationState> stillLiquidPushedDown() {
+  SphParameters sph;
+  sph.support_radius = 0.2;
+  sph.spacing = 0.1;
+  const Domain box{{-1.0, -1.0, -0.5}, {1.0, 1.0, 1.5}};
+  auto s = std::make_unique<SimulationState>(sph, TimeStepParameters{}, box, box);
+  s->tank_interior.min.z = 0.0;
+  std::uint32_t id = 0;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j)
+      for (int k = 0; k < 10; ++k)
+        s->fluid.add({-0.75 + 0.1 * i, -0.75 + 0.1 * j, 0.05 + 0.1 * k}, {}, 1.0, 1000.0, id++);
+  s->fluid.induced_velocity.assign(s->fluid.size(), Vec3{0.0, 0.0, 1.0});
+  s->fluid_grid.build(s->fluid.position);
+  s->wake_region = box;
+  s->wake.core_radius = 0.05;
+  s->dt = 0.1;
+  return s;
+}
+
+TEST(SolidConstraint, FilamentAdvectionKeepsVerticesOnTheFloor) {
+  auto s = stillLiquidPushedDown();
+  std::vector<Vec3> square{
+      {-0.2, -0.2, 0.05}, {0.2, -0.2, 0.05}, {0.2, 0.2, 0.05}, {-0.2, 0.2, 0.05}};
+  s->filaments.add(square, 0.01, 0.05);
+  s->wake.node_spacing = 0.0;  // no refinement: the four nodes stay the four nodes
+  s->wake.node_budget = 0.0;   // no synthesis stage ran, so no liquid in Cv was counted
+  makeFilamentWakeStages().advection.run(*s);
+  ASSERT_EQ(s->filaments.nodeCount(), 4u);
+  for (const Vec3& p : s->filaments.nodes()) EXPECT_EQ(p.z, 0.0);
+}
+
+TEST(SolidConstraint, VortexParticleAdvectionKeepsParticlesOnTheFloor) {
+  auto s = stillLiquidPushedDown();
+  s->vortex_particles.add({0.0, 0.0, 0.05}, {0.0, 0.0, 1.0}, 1e-3, 0.0);
+  makeVortexParticleStages().advection.run(*s);
+  ASSERT_EQ(s->vortex_particles.size(), 1u);
+  EXPECT_EQ(s->vortex_particles.position[0].z, 0.0);
 }
 
 // A closed ring of `n` nodes, radius 1 m, at height z.

@@ -6,7 +6,9 @@
 // step at or after each k / f).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -103,6 +105,31 @@ TEST(VortexParticleStage, EmitsOnlyAtEvents) {
   }
   EXPECT_EQ(emitting, static_cast<int>(events)) << "one emitting step per event";
   EXPECT_GE(emitting, 10);
+}
+
+// Vortex particles stay out of the floor and the cylinder (solid_constraint.h): 250 steps of
+// the low-Re cylinder at f = 10, every particle checked after every step. The cylinder: radius
+// 0.5 m about x = 5, y = 4, samples 0.125 m apart, so a particle put back onto a sample's tangent
+// plane lies at most ~4 mm inside the true circle; particles below its bottom cap's samples
+// (z < 0.1 m) sit in the cap's contact with the floor, where the floor clamp has the last word.
+TEST(VortexParticleStage, ParticlesStayOutOfSolids) {
+  Simulation sim(cylinder(10.0), "vortex_particle", makeDefaultRegistry(), 1);
+  const SimulationState& s = sim.state();
+  double lowest = 1e9, closest = 1e9;
+  std::size_t seen = 0;
+  for (int step = 0; step < 250; ++step) {
+    sim.step();
+    for (const Vec3& p : s.vortex_particles.position) {
+      lowest = std::min(lowest, p.z);
+      if (p.z > 0.1) closest = std::min(closest, std::hypot(p.x - 5.0, p.y - 4.0));
+    }
+    seen = std::max(seen, s.vortex_particles.size());
+  }
+  std::printf("up to %zu particles; lowest z = %.4f m, closest to the axis %.4f m\n", seen, lowest,
+              closest);
+  ASSERT_GT(seen, 100u);
+  EXPECT_GE(lowest, 0.0);
+  EXPECT_GE(closest, 0.5 - 0.005);
 }
 
 }  // namespace
