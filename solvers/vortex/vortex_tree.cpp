@@ -218,7 +218,8 @@ class ElementTree {
     }
     cells_.reserve(n / 4 + 2);
     RawMoments root;
-    build(0, static_cast<std::uint32_t>(n), kKeyBits - 1, root);
+    Vec3 lo, hi;
+    build(0, static_cast<std::uint32_t>(n), kKeyBits - 1, root, lo, hi);
   }
 
   std::span<const PackedSegment> elements() const { return order_; }
@@ -226,9 +227,13 @@ class ElementTree {
 
  private:
   // Cell over [begin, end), whose keys agree above `bit`. The expansion centre is the centre of
-  // the elements' bounding box. Moments are summed from the elements at the leaves and moved up
-  // from the children elsewhere (each element is touched once, not once per level).
-  std::int32_t build(std::uint32_t begin, std::uint32_t end, int bit, RawMoments& moments) {
+  // the elements' bounding box (lo, hi: of the centres, returned to the parent). Leaves sum
+  // their elements' moments and measure their radius; a parent takes its box as the union of
+  // its children's, bounds its radius by max_k |c_k - c| + r_k and translates their moments, so
+  // each element is touched once, not once per level (the per-level loops over every element
+  // were most of the build).
+  std::int32_t build(std::uint32_t begin, std::uint32_t end, int bit, RawMoments& moments, Vec3& lo,
+                     Vec3& hi) {
     // The first key bit at which the range divides, and where.
     std::uint32_t mid = begin;
     if (end - begin > kLeafSize) {
@@ -245,33 +250,45 @@ class ElementTree {
     cells_.emplace_back();
     cells_[index].begin = begin;
     cells_[index].end = end;
-    Vec3 lo = centres_[begin], hi = lo;
-    double reach = 0;
-    for (std::uint32_t j = begin; j < end; ++j) {
-      const Vec3& y = centres_[j];
-      lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
-      hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
-      reach = std::max(reach, reach_[j]);
-    }
-    const Vec3 c = 0.5 * (lo + hi);
-    // r_c >= every element's |y - c| + its reach (one square root per cell).
-    double d2 = 0;
-    for (std::uint32_t j = begin; j < end; ++j) d2 = std::max(d2, squaredNorm(centres_[j] - c));
-    cells_[index].radius = std::sqrt(d2) + reach;
     moments = RawMoments{};
     if (leaf) {
+      lo = centres_[begin];
+      hi = lo;
+      double reach = 0;
+      for (std::uint32_t j = begin; j < end; ++j) {
+        const Vec3& y = centres_[j];
+        lo = {std::min(lo.x, y.x), std::min(lo.y, y.y), std::min(lo.z, y.z)};
+        hi = {std::max(hi.x, y.x), std::max(hi.y, y.y), std::max(hi.z, y.z)};
+        reach = std::max(reach, reach_[j]);
+      }
+      const Vec3 c = 0.5 * (lo + hi);
+      // r_c >= every element's |y - c| + its reach (one square root per cell).
+      double d2 = 0;
+      for (std::uint32_t j = begin; j < end; ++j) d2 = std::max(d2, squaredNorm(centres_[j] - c));
+      cells_[index].radius = std::sqrt(d2) + reach;
       addElements(std::span<const PackedSegment>(order_).subspan(begin, end - begin), exact_, c,
                   moments);
-    } else {
-      RawMoments child;
-      for (int side = 0; side < 2; ++side) {
-        const std::int32_t ci =
-            side == 0 ? build(begin, mid, bit - 1, child) : build(mid, end, bit - 1, child);
-        cells_[index].child[side] = ci;
-        const CellExpansion& ce = cells_[ci].e;
-        addTranslated(child, Vec3{ce.cx, ce.cy, ce.cz} - c, moments);
-      }
+      finish(moments, c, order_[begin].delta2, cells_[index].e);
+      return index;
     }
+    RawMoments child[2];
+    Vec3 clo[2], chi[2];
+    std::int32_t ci[2];
+    ci[0] = build(begin, mid, bit - 1, child[0], clo[0], chi[0]);
+    ci[1] = build(mid, end, bit - 1, child[1], clo[1], chi[1]);
+    lo = {std::min(clo[0].x, clo[1].x), std::min(clo[0].y, clo[1].y), std::min(clo[0].z, clo[1].z)};
+    hi = {std::max(chi[0].x, chi[1].x), std::max(chi[0].y, chi[1].y), std::max(chi[0].z, chi[1].z)};
+    const Vec3 c = 0.5 * (lo + hi);
+    double radius = 0;
+    for (int side = 0; side < 2; ++side) {
+      const Cell& k = cells_[ci[side]];
+      const Vec3 ck{k.e.cx, k.e.cy, k.e.cz};
+      radius = std::max(radius, norm(ck - c) + k.radius);
+      addTranslated(child[side], ck - c, moments);
+    }
+    cells_[index].child[0] = ci[0];
+    cells_[index].child[1] = ci[1];
+    cells_[index].radius = radius;
     finish(moments, c, order_[begin].delta2, cells_[index].e);
     return index;
   }
@@ -366,7 +383,6 @@ struct SummationWorkspace::Buffers {
   detail::TreeBuffers tree;
   std::vector<std::uint32_t> order;
   std::vector<detail::InteractionList> lists;
-  std::vector<std::int32_t> stack;
 };
 
 SummationWorkspace::SummationWorkspace() : buffers_(std::make_unique<Buffers>()) {}
@@ -407,29 +423,35 @@ void treeSummation(std::span<const PackedSegment> elements, std::span<const Vec3
   const std::size_t n = points.size();
   const std::size_t tiles = (n + kTargetTile - 1) / kTargetTile;
 
-  // Interaction lists first (serially: a few hundred cell visits per tile), so the thread count
-  // can follow the actual work.
+  // Interaction lists first (each tile's on its own, so in parallel: a few hundred cell visits
+  // per tile), so that the thread count of the sums can follow the actual work.
   std::vector<InteractionList>& lists = work.lists;
   lists.resize(tiles);  // each list is cleared by traverse(), keeping its capacity
-  std::vector<std::int32_t>& stack = work.stack;
-  double terms = 0;
-  for (std::size_t t = 0; t < tiles; ++t) {
-    const std::size_t begin = t * kTargetTile, end = std::min(n, begin + kTargetTile);
-    Vec3 lo = points[order[begin]], hi = lo;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Vec3& p = points[order[i]];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    traverse(tree, lo, hi, options.opening_angle, lists[t], stack);
-    terms += static_cast<double>(kTargetTile) * (static_cast<double>(lists[t].nearElements) +
-                                                 4.0 * static_cast<double>(lists[t].far.size()));
-  }
   const int wanted = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const auto tile_count = static_cast<std::ptrdiff_t>(tiles);
+  double terms = 0;
+#pragma omp parallel num_threads(wanted) reduction(+ : terms) if (tiles >= 16)
+  {
+    std::vector<std::int32_t> stack;
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t t = 0; t < tile_count; ++t) {
+      const std::size_t begin = static_cast<std::size_t>(t) * kTargetTile;
+      const std::size_t end = std::min(n, begin + kTargetTile);
+      Vec3 lo = points[order[begin]], hi = lo;
+      for (std::size_t i = begin; i < end; ++i) {
+        const Vec3& p = points[order[i]];
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      }
+      InteractionList& list = lists[static_cast<std::size_t>(t)];
+      traverse(tree, lo, hi, options.opening_angle, list, stack);
+      terms += static_cast<double>(kTargetTile) * (static_cast<double>(list.nearElements) +
+                                                   4.0 * static_cast<double>(list.far.size()));
+    }
+  }
   const int useful =
       static_cast<int>(std::clamp(terms / kMinTermsPerThread, 1.0, static_cast<double>(tiles)));
   const int team = std::max(1, std::min(wanted, useful));
-  const auto tile_count = static_cast<std::ptrdiff_t>(tiles);
   const std::span<const PackedSegment> sorted = tree.elements();
   const std::vector<Cell>& cells = tree.cells();
 
