@@ -86,11 +86,15 @@ void detectSeparation(const SimulationState& state, double critical_reynolds, Se
   }
 
   const double mu = state.sph.dynamic_viscosity;
-  for (std::size_t q = 0; q < obstacle.size(); ++q) {
-    const std::uint32_t k = obstacle[q];
+  const auto m = static_cast<std::ptrdiff_t>(obstacle.size());
+  // Each obstacle particle's sums are its own (in parallel); the points are listed afterwards in
+  // slot order, so the result does not depend on the thread count.
+#pragma omp parallel for schedule(static) if (m > 2048)
+  for (std::ptrdiff_t q = 0; q < m; ++q) {
+    const std::uint32_t k = obstacle[static_cast<std::size_t>(q)];
     double rho = 0.0;
     Vec3 v{};
-    const auto near = out.neighbours.of(q);
+    const auto near = out.neighbours.of(static_cast<std::size_t>(q));
     for (std::uint32_t j : near) {
       rho += f.density[j];
       v += f.velocity[j];
@@ -103,8 +107,9 @@ void detectSeparation(const SimulationState& state, double critical_reynolds, Se
     // Eq. 4: Re_i = rho_bar |v_bar| L_i / mu.
     out.reynolds[k] =
         out.mean_density[k] * norm(out.mean_relative_velocity[k]) * b.characteristic_length[k] / mu;
-    if (out.reynolds[k] > critical_reynolds) out.points.push_back(k);
   }
+  for (const std::uint32_t k : obstacle)
+    if (out.reynolds[k] > critical_reynolds) out.points.push_back(k);
 }
 
 }  // namespace wake
