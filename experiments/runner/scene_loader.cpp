@@ -99,7 +99,7 @@ void readWake(JsonReader r, SceneConfig& s) {
       r.integer("evaluation_interval", w.evaluation_interval, Range::closed(1, 1000)));
   w.evaluation_spacing = r.number("evaluation_spacing", w.evaluation_spacing, Range::nonNegative());
   w.opening_angle = r.number("opening_angle", w.opening_angle, {0.0, 1.0, false, true});
-  w.node_budget = r.number("node_budget", w.node_budget, Range::nonNegative());
+  w.element_budget = r.number("element_budget", w.element_budget, Range::nonNegative());
   w.budget_removal = r.choice("budget_removal", "longest", {"longest", "oldest"}) == "oldest"
                          ? WakeParameters::BudgetRemoval::kOldest
                          : WakeParameters::BudgetRemoval::kLongest;

@@ -97,15 +97,19 @@ struct WakeParameters {
   // 3-4x cheaper on the paper bunny's (README).
   double opening_angle = 0.5;
 
-  // Filament variants: the alive filaments hold at most node_budget x (liquid particles in Cv)
-  // nodes; beyond that filaments are removed in budget_removal's order (0: no bound, the paper:
-  // removed only on leaving Cv). Why a bound: a section loop is born around the obstacle and
-  // can leave only past its downstream end, through liquid the body slows to 0.2-0.6 v0,
-  // stretching as it goes; on the paper bunny the population grew linearly (482 filaments,
-  // 64,500 nodes after 10 s, 5.5x the liquid in Cv) and wake synthesis from 0.10 to 1.0 of the
-  // WCSPH step. The liquid in Cv carries u' at its particles, so vortex elements beyond its
-  // particle count add cost faster than they add resolved structure.
-  double node_budget = 1.0;
+  // Wake elements alive (filament nodes, or vortex particles) are at most element_budget x
+  // (liquid particles in Cv); beyond that, elements are removed: whole filaments in
+  // budget_removal's order, vortex particles oldest first (0: no bound; the paper removes only
+  // on leaving Cv). Why a bound: a section loop is born around the obstacle and can leave only
+  // past its downstream end, through liquid the body slows to 0.2-0.6 v0, stretching as it
+  // goes; on the paper bunny the filament population grew linearly (482 filaments, 64,500
+  // nodes after 10 s, 5.5x the liquid in Cv) and wake synthesis from 0.10 to 1.0 of the WCSPH
+  // step (vortex particles alike: 10,700 after 9.3 s). The liquid in Cv carries u' at its
+  // particles, so elements beyond its particle count add cost faster than resolved structure.
+  // The default 0.75 holds wake synthesis near 0.2 of the WCSPH step over the bunny's 20 s
+  // (1.0: 0.22-0.25, at the target; 0.5: 0.15 with half the induced speed near the body;
+  // README, element budget trade).
+  double element_budget = 0.75;
   // Which filaments go first when the budget is exceeded.
   //  kOldest: in emission order (the ones that have travelled farthest downstream).
   //  kLongest: most nodes first (the most stretched, mostly loops still around the body). The

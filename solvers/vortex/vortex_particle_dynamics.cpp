@@ -119,13 +119,14 @@ Mat3 matrixExponential(const Mat3& m) {
 }
 
 void stretchVorticity(VortexParticles& particles, std::span<const Mat3> velocity_gradient,
-                      double dt) {
+                      double dt, double max_rate) {
   if (velocity_gradient.size() != particles.size()) {
     throw std::invalid_argument("stretchVorticity: one velocity gradient per particle needed");
   }
   if (!(dt >= 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("stretchVorticity: dt must be finite and non-negative");
   }
+  if (!(max_rate > 0.0)) throw std::invalid_argument("stretchVorticity: max_rate must be > 0");
   if (!std::all_of(velocity_gradient.begin(), velocity_gradient.end(),
                    [](const Mat3& g) { return isFinite(g); })) {
     throw std::invalid_argument("stretchVorticity: non-finite velocity gradient");
@@ -135,8 +136,13 @@ void stretchVorticity(VortexParticles& particles, std::span<const Mat3> velocity
   // steady strain is integrated exactly for any dt, and the step is stable however stiff G is.
   // For 3 x 3 matrices it costs a few hundred flops per particle, small beside the SPH sums
   // that produced G.
+  const double max_growth = std::exp(max_rate * dt);  // +inf for max_rate = +inf
   for (std::size_t p = 0; p < particles.size(); ++p) {
-    particles.omega[p] = matrixExponential(velocity_gradient[p] * dt) * particles.omega[p];
+    const Vec3 before = particles.omega[p];
+    Vec3 after = matrixExponential(velocity_gradient[p] * dt) * before;
+    const double limit = max_growth * norm(before), reached = norm(after);
+    if (reached > limit) after = after * (limit / reached);
+    particles.omega[p] = after;
   }
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -39,10 +40,14 @@ void dissipateVorticity(VortexParticles& particles, double half_life, double dt)
 // Vortex stretching d omega/dt = (omega . nabla) u = G omega, G(a, b) = d u_a / d x_b, with
 // velocity_gradient[p] (1/s) the gradient at particle p (size() entries; e.g. from
 // sphVelocityGradient) held constant over the step dt (s, >= 0): omega_p <- exp(G dt) omega_p.
-// Throws std::invalid_argument on a size mismatch, dt < 0 or a non-finite gradient (checked
-// before any particle is changed).
+// max_rate (1/s, > 0): |omega_p| grows by at most exp(max_rate dt) in the step (the direction
+// exp(G dt) omega_p is kept): a gradient estimated from a few liquid neighbours at the surface or
+// a wall can be orders of magnitude steeper than the liquid resolves, and one such step took the
+// paper bunny's induced speed from 0.16 to 4.8 m/s (then 27 m/s and a blow-up two steps later).
+// Throws std::invalid_argument on a size mismatch, dt < 0, max_rate <= 0 or a non-finite
+// gradient (checked before any particle is changed).
 void stretchVorticity(VortexParticles& particles, std::span<const Mat3> velocity_gradient,
-                      double dt);
+                      double dt, double max_rate = std::numeric_limits<double>::infinity());
 
 // exp(m) by scaling and squaring with a Taylor polynomial; relative error near round-off.
 // Exposed for the tests and for callers that apply the same step to many vectors.

@@ -41,7 +41,7 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
   return removed;
 }
 
-std::size_t enforceNodeBudget(FilamentSet& filaments, double nodes_per_liquid,
+std::size_t enforceElementBudget(FilamentSet& filaments, double nodes_per_liquid,
                               std::size_t liquid_in_region, WakeParameters::BudgetRemoval order) {
   if (!(nodes_per_liquid > 0.0)) return 0;
   const double budget = nodes_per_liquid * static_cast<double>(liquid_in_region);
@@ -147,7 +147,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   if (s.wake.node_spacing > 0.0) fs.refine(s.wake.node_spacing);
   // After refining: a node put on the chord between two vertices on a curved face lies inside it.
   work.solids.apply(fs.nodes(), s);
-  enforceNodeBudget(fs, s.wake.node_budget, s.wake_diagnostics.liquid_in_region,
+  enforceElementBudget(fs, s.wake.element_budget, s.wake_diagnostics.liquid_in_region,
                     s.wake.budget_removal);
   countFilaments(s);
 }

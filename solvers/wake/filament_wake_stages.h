@@ -33,10 +33,10 @@ FilamentWakeStages makeFilamentWakeStages();
 // Removes filaments whose node centroid lies outside `region`; returns how many.
 std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region);
 
-// WakeParameters::node_budget: removes filaments until the rest hold at most nodes_per_liquid x
+// WakeParameters::element_budget: removes filaments until the rest hold at most nodes_per_liquid x
 // liquid_in_region nodes, in the given order (oldest = lowest index first; longest = most nodes
 // first, ties oldest first); nodes_per_liquid = 0 keeps all. Returns how many were removed.
-std::size_t enforceNodeBudget(FilamentSet& filaments, double nodes_per_liquid,
+std::size_t enforceElementBudget(FilamentSet& filaments, double nodes_per_liquid,
                               std::size_t liquid_in_region, WakeParameters::BudgetRemoval order);
 
 }  // namespace wake

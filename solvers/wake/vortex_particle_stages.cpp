@@ -1,5 +1,7 @@
 #include "wake/vortex_particle_stages.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -27,6 +29,18 @@ struct VortexParticleWork {
   SummationWorkspace biot_savart;  // the tree's memory, reused every step
   SolidConstraint solids;          // keeps particles out of walls and obstacles
 };
+
+std::size_t enforceParticleBudget(VortexParticles& particles, double per_liquid,
+                                  std::size_t liquid_in_region) {
+  if (!(per_liquid > 0.0)) return 0;
+  const auto keep = static_cast<std::size_t>(per_liquid * static_cast<double>(liquid_in_region));
+  if (particles.size() <= keep) return 0;
+  const std::size_t drop = particles.size() - keep;
+  std::vector<std::uint8_t> remove(particles.size(), 0);
+  std::fill_n(remove.begin(), drop, std::uint8_t{1});
+  particles.removeIf(remove);
+  return drop;
+}
 
 std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& separation,
                                 NeighbourLists& scratch) {
@@ -132,7 +146,10 @@ void advect(SimulationState& s, VortexParticleWork& work) {
                        work.scratch, s.fluid.induced_velocity);
   sphVelocityGradient(vp.position, s.fluid, s.fluid_grid, s.kernel, work.gradient,
                       s.fluid.induced_velocity);
-  stretchVorticity(vp, work.gradient, s.dt);
+  // The steepest strain the liquid resolves: velocities differ by at most about 2 x 2 |v0| across
+  // one kernel support h (the channel's liquid reaches about 2 |v0| beside the body).
+  const double max_rate = 4.0 * norm(s.wake.flow_velocity) / s.kernel.supportRadius();
+  stretchVorticity(vp, work.gradient, s.dt, max_rate);
   dissipateVorticity(vp, s.wake.vortex_half_life, s.dt);
   work.remove.assign(n, 0);
   for (std::size_t p = 0; p < n; ++p) vp.position[p] += work.velocity[p] * s.dt;
@@ -144,6 +161,7 @@ void advect(SimulationState& s, VortexParticleWork& work) {
   for (std::size_t p = 0; p < n; ++p)
     work.remove[p] = (!work.wet[p] || !s.wake_region.contains(vp.position[p])) ? 1 : 0;
   vp.removeIf(work.remove);
+  enforceParticleBudget(vp, s.wake.element_budget, s.wake_diagnostics.liquid_in_region);
   countParticles(s);
 }
 

@@ -43,6 +43,12 @@ struct VortexParticleStages {
 
 VortexParticleStages makeVortexParticleStages();
 
+// WakeParameters::element_budget for vortex particles: removes the oldest (lowest indices: they
+// are appended in emission order and removals keep it) until at most per_liquid x
+// liquid_in_region remain; per_liquid = 0 keeps all. Returns how many were removed.
+std::size_t enforceParticleBudget(VortexParticles& particles, double per_liquid,
+                                  std::size_t liquid_in_region);
+
 // One emission event (exposed for tests): appends the shed vortex particles to
 // state.vortex_particles and returns how many. Needs this step's fluid grid and `separation`.
 std::size_t shedVortexParticles(SimulationState& state, const SeparationResult& separation,

@@ -170,8 +170,8 @@ BAD_VALUES = [
      ["key 'wake.critical_reynolds': must be in [0, inf), got -1"]),
     ("opening-angle-one", "cylinder_static_quick", "wake.opening_angle", 1.0,
      ["key 'wake.opening_angle': must be in [0, 1), got 1"]),
-    ("node-budget-negative", "cylinder_static_quick", "wake.node_budget", -0.5,
-     ["key 'wake.node_budget': must be in [0, inf), got -0.5"]),
+    ("element-budget-negative", "cylinder_static_quick", "wake.element_budget", -0.5,
+     ["key 'wake.element_budget': must be in [0, inf), got -0.5"]),
     ("liquid-block-outside-tank", "dam_break_quick", "liquid_blocks.0.max", [0.5, 0.7, 0.5],
      ["key 'liquid_blocks[0].min': the block [0, 0.5] x [0, 0.7] x [0, 0.5] must lie inside "
       "the tank's inner box [0, 1.6] x [0, 0.6] x [0, 1]"]),

@@ -374,6 +374,31 @@ TEST(StretchVorticity, AxisymmetricStrainStretchesAlongItsAxis) {
   EXPECT_NEAR(mag[1] / (0.8 * std::exp(-0.5 * rate * t_end)), 1.0, 1e-9);
 }
 
+TEST(StretchVorticity, GrowthIsCappedAtTheResolvableRate) {
+  // Planar strain at rate 10 1/s with the cap at 4 1/s: omega along x grows by exactly exp(4 dt)
+  // per step (direction kept), along y it decays by exp(-10 dt) as uncapped (the cap only
+  // bounds growth); a particle whose growth stays below the cap is untouched by it.
+  Mat3 strain;
+  strain(0, 0) = 10.0, strain(1, 1) = -10.0;
+  VortexParticles vp;
+  vp.add({}, {2.0, 0.0, 0.0}, 1e-3, 0.0);
+  vp.add({}, {0.0, 2.0, 0.0}, 1e-3, 0.0);
+  VortexParticles slow = vp;
+  Mat3 gentle;
+  gentle(0, 0) = 3.0, gentle(1, 1) = -3.0;
+  const std::vector<Mat3> g(2, strain), h(2, gentle);
+  const double dt = 0.01;
+  for (int k = 0; k < 10; ++k) {
+    stretchVorticity(vp, g, dt, 4.0);
+    stretchVorticity(slow, h, dt, 4.0);
+  }
+  EXPECT_NEAR(vp.omega[0].x / (2.0 * std::exp(4.0 * 0.1)), 1.0, 1e-12);
+  EXPECT_EQ(vp.omega[0].y, 0.0);
+  EXPECT_NEAR(vp.omega[1].y / (2.0 * std::exp(-10.0 * 0.1)), 1.0, 1e-12);
+  EXPECT_NEAR(slow.omega[0].x / (2.0 * std::exp(3.0 * 0.1)), 1.0, 1e-12);
+  EXPECT_THROW(stretchVorticity(vp, g, dt, 0.0), std::invalid_argument);
+}
+
 TEST(StretchVorticity, RejectsBadArguments) {
   VortexParticles vp = randomParticles(2, 3);
   const std::vector<Mat3> one(1), two(2);

@@ -5,7 +5,7 @@
 // inside Cv; the per-step diagnostics match state.filaments; a filament moved out of Cv is
 // removed (by removeFilamentsOutside directly, and by the advection stage of the next step).
 // Second test: no vertex ever lies in the floor or in the cylinder (solid_constraint.h), and the
-// alive nodes never exceed node_budget x the liquid in Cv, the oldest filaments going first.
+// alive nodes never exceed element_budget x the liquid in Cv, the oldest filaments going first.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,7 +103,7 @@ TEST(FilamentScene, EmissionTimingRegionAndDiagnostics) {
   for (const Vec3& p : s.filaments.nodes()) ASSERT_LT(p.x, cv.max.x + 50.0);
 }
 
-// Steps the low-Re cylinder 250 times with the given node budget; checks the budget every
+// Steps the low-Re cylinder 250 times with the given element budget; checks the budget every
 // step; returns the lowest vertex z, the smallest distance from the cylinder's axis (radius
 // 0.5 m about x = 5, y = 4) of the vertices above its bottom cap, and the final node count and
 // liquid in Cv.
@@ -118,7 +118,7 @@ BudgetRun runWithBudget(double budget) {
   std::ifstream in(test::scenePath("cylinder_static_quick"));
   nlohmann::json doc = nlohmann::json::parse(in);
   doc["wake"] = {
-      {"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}, {"node_budget", budget}};
+      {"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}, {"element_budget", budget}};
   Simulation sim(parseScene(doc, test::scenePath("cylinder_static_quick")), "filament",
                  makeDefaultRegistry(), 1);
   SimulationState& s = sim.state();
@@ -143,7 +143,7 @@ BudgetRun runWithBudget(double budget) {
   return r;
 }
 
-TEST(FilamentScene, VerticesStayOutOfSolidsAndWithinTheNodeBudget) {
+TEST(FilamentScene, VerticesStayOutOfSolidsAndWithinTheElementBudget) {
   // 0.05 nodes per liquid particle in Cv (a few hundred nodes) binds within the 1.2 s; 0 = none.
   constexpr double kBudget = 0.05;
   const BudgetRun bounded = runWithBudget(kBudget), free = runWithBudget(0.0);

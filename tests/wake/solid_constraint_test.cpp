@@ -1,5 +1,5 @@
-// Filament vertices are kept out of solids (wake/solid_constraint.h) and the filaments' node
-// budget (WakeParameters::node_budget, both removal orders). Hand-built state: a tank floor at z =
+// Filament vertices and vortex particles are kept out of solids (wake/solid_constraint.h).
+// Hand-built state: a tank floor at z =
 // 0 (walls only below, every other face open) and a vertical cylinder obstacle of radius R = 0.5 m
 // at the origin, sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing
 // 0.1 m. Exact answers: a point below the floor goes to z = 0 with x, y kept; a point inside the
@@ -141,8 +141,8 @@ TEST(SolidConstraint, FilamentAdvectionKeepsVerticesOnTheFloor) {
   std::vector<Vec3> square{
       {-0.2, -0.2, 0.05}, {0.2, -0.2, 0.05}, {0.2, 0.2, 0.05}, {-0.2, 0.2, 0.05}};
   s->filaments.add(square, 0.01, 0.05);
-  s->wake.node_spacing = 0.0;  // no refinement: the four nodes stay the four nodes
-  s->wake.node_budget = 0.0;   // no synthesis stage ran, so no liquid in Cv was counted
+  s->wake.node_spacing = 0.0;    // no refinement: the four nodes stay the four nodes
+  s->wake.element_budget = 0.0;  // no synthesis stage ran, so no liquid in Cv was counted
   makeFilamentWakeStages().advection.run(*s);
   ASSERT_EQ(s->filaments.nodeCount(), 4u);
   for (const Vec3& p : s->filaments.nodes()) EXPECT_EQ(p.z, 0.0);
@@ -151,67 +151,10 @@ TEST(SolidConstraint, FilamentAdvectionKeepsVerticesOnTheFloor) {
 TEST(SolidConstraint, VortexParticleAdvectionKeepsParticlesOnTheFloor) {
   auto s = stillLiquidPushedDown();
   s->vortex_particles.add({0.0, 0.0, 0.05}, {0.0, 0.0, 1.0}, 1e-3, 0.0);
+  s->wake.element_budget = 0.0;  // no synthesis stage ran, so no liquid in Cv was counted
   makeVortexParticleStages().advection.run(*s);
   ASSERT_EQ(s->vortex_particles.size(), 1u);
   EXPECT_EQ(s->vortex_particles.position[0].z, 0.0);
-}
-
-// A closed ring of `n` nodes, radius 1 m, at height z.
-std::vector<Vec3> ring(int n, double z) {
-  std::vector<Vec3> nodes;
-  for (int k = 0; k < n; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / n;
-    nodes.push_back({std::cos(a), std::sin(a), z});
-  }
-  return nodes;
-}
-
-// 5 filaments born in this order with 30, 10, 50, 20, 40 nodes = 150; Gamma tags them 1..5.
-FilamentSet fiveFilaments() {
-  FilamentSet fs;
-  const int counts[] = {30, 10, 50, 20, 40};
-  for (int f = 0; f < 5; ++f) fs.add(ring(counts[f], f), f + 1.0, 0.05);
-  return fs;
-}
-
-std::vector<double> tags(const FilamentSet& fs) {
-  std::vector<double> out;
-  for (const Filament& f : fs.filaments()) out.push_back(f.circulation);
-  return out;
-}
-
-TEST(NodeBudget, RemovesTheOldestFilamentsUntilTheRestFit) {
-  using R = WakeParameters::BudgetRemoval;
-  FilamentSet fs = fiveFilaments();
-  ASSERT_EQ(fs.nodeCount(), 150u);
-  EXPECT_EQ(enforceNodeBudget(fs, 0.0, 10, R::kOldest), 0u);   // 0: no bound
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 150, R::kOldest), 0u);  // exactly at the budget: kept
-  // Budget 0.5 x 200 = 100: dropping the oldest (30) leaves 120, the next (10) 110, then 50: 60.
-  EXPECT_EQ(enforceNodeBudget(fs, 0.5, 200, R::kOldest), 3u);
-  EXPECT_EQ(fs.nodeCount(), 60u);
-  EXPECT_EQ(tags(fs), (std::vector<double>{4.0, 5.0}));
-  EXPECT_EQ(fs.filament(0).first_node, 0u);
-  // A budget below the newest filament's size removes all.
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 10, R::kOldest), 2u);
-  EXPECT_EQ(fs.filamentCount(), 0u);
-}
-
-TEST(NodeBudget, RemovesTheLongestFilamentsFirstKeepingTheRestInOrder) {
-  using R = WakeParameters::BudgetRemoval;
-  FilamentSet fs = fiveFilaments();
-  // Budget 100: the longest (50) leaves 100, which fits.
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 100, R::kLongest), 1u);
-  EXPECT_EQ(tags(fs), (std::vector<double>{1.0, 2.0, 4.0, 5.0}));
-  // Budget 45: 40 goes (60 left), then 30 (30 left).
-  EXPECT_EQ(enforceNodeBudget(fs, 1.0, 45, R::kLongest), 2u);
-  EXPECT_EQ(tags(fs), (std::vector<double>{2.0, 4.0}));
-  EXPECT_EQ(fs.nodeCount(), 30u);
-  // Ties go oldest first: two of 20 nodes, budget 25 removes the older one (born first).
-  FilamentSet tie;
-  tie.add(ring(20, 0), 1.0, 0.05);
-  tie.add(ring(20, 1), 2.0, 0.05);
-  EXPECT_EQ(enforceNodeBudget(tie, 1.0, 25, R::kLongest), 1u);
-  EXPECT_EQ(tags(tie), (std::vector<double>{2.0}));
 }
 
 }  // namespace
