@@ -92,7 +92,7 @@ struct WakeParameters {
   // How the Biot-Savart sums of u' (filament segments or vortex blobs, and filament
   // self-induction) are evaluated: 0 = every element directly; theta in (0, 1) = Barnes-Hut tree,
   // clusters of elements seen under less than theta expanded to second order
-  // (vortex/vortex_tree.h). The default 0.5 differs from the direct sum by 0.24 % (relative L2)
+  // (vortex/vortex_tree.h). The default 0.5 differs from the direct sum by 0.13 % (relative L2)
   // on the quick cylinder's wake (tests/wake/tree_summation_scene_test.cpp) and makes the sum
   // 3-4x cheaper on the paper bunny's (README).
   double opening_angle = 0.5;

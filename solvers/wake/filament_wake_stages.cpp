@@ -42,7 +42,8 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
 }
 
 std::size_t enforceElementBudget(FilamentSet& filaments, double nodes_per_liquid,
-                              std::size_t liquid_in_region, WakeParameters::BudgetRemoval order) {
+                                 std::size_t liquid_in_region,
+                                 WakeParameters::BudgetRemoval order) {
   if (!(nodes_per_liquid > 0.0)) return 0;
   const double budget = nodes_per_liquid * static_cast<double>(liquid_in_region);
   if (static_cast<double>(filaments.nodeCount()) <= budget) return 0;
@@ -148,7 +149,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   // After refining: a node put on the chord between two vertices on a curved face lies inside it.
   work.solids.apply(fs.nodes(), s);
   enforceElementBudget(fs, s.wake.element_budget, s.wake_diagnostics.liquid_in_region,
-                    s.wake.budget_removal);
+                       s.wake.budget_removal);
   countFilaments(s);
 }
 

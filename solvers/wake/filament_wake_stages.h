@@ -37,6 +37,6 @@ std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region)
 // liquid_in_region nodes, in the given order (oldest = lowest index first; longest = most nodes
 // first, ties oldest first); nodes_per_liquid = 0 keeps all. Returns how many were removed.
 std::size_t enforceElementBudget(FilamentSet& filaments, double nodes_per_liquid,
-                              std::size_t liquid_in_region, WakeParameters::BudgetRemoval order);
+                                 std::size_t liquid_in_region, WakeParameters::BudgetRemoval order);
 
 }  // namespace wake
