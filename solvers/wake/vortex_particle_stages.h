@@ -21,9 +21,12 @@
 //    then u'_k = 1/(4 pi) sum_p V_p omega_p x (x_k - x_p) / (|x_k - x_p|^2 + delta^2)^(3/2) on
 //    the liquid in Cv;
 //  "vortex particle advection", after the time step: x_p moves with the interpolated SPH
-//    velocity; omega_p stretches by the SPH velocity gradient (d omega/dt = (omega . nabla) u,
-//    exp(G dt) omega) and decays with half-life wake.vortex_half_life (the artificial
-//    dissipation); particles leaving Cv or the liquid are removed.
+//    velocity and is kept out of solids (solid_constraint.h); omega_p stretches by the SPH
+//    velocity gradient (d omega/dt = (omega . nabla) u, exp(G dt) omega), its growth capped at
+//    the strain the liquid resolves, 4 |v0| / h (a gradient from a few neighbours blew the paper
+//    bunny up in three steps without it), and decays with half-life wake.vortex_half_life (the
+//    artificial dissipation); particles leaving Cv or the liquid are removed, then the oldest
+//    beyond wake.element_budget.
 // The vortex particles live in SimulationState::vortex_particles (output, checkpoint).
 #pragma once
 
