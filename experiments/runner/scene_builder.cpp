@@ -8,6 +8,7 @@
 #include "boundary/mesh_sampler.h"
 #include "runner/scene_error.h"
 #include "sph/akinci_boundary.h"
+#include "sph/boundary_pressure.h"
 
 namespace wake {
 
@@ -192,6 +193,30 @@ ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid) {
   return c;
 }
 
+void setBoundaryFillScales(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
+                           SimulationState& state) {
+  const Domain interior = state.tank_interior;
+  // The liquid's region: inside the tank (strictly: a lattice point on a face is wall), outside
+  // every obstacle where it stands at t = 0.
+  const auto in_liquid = [&](const Vec3& q) {
+    for (int a = 0; a < 3; ++a)
+      if (!(q[a] > interior.min[a] && q[a] < interior.max[a])) return false;
+    for (const ObstacleGeometry& g : bodies) {
+      const bool in_box = q.x >= g.bbox_min.x && q.x <= g.bbox_max.x && q.y >= g.bbox_min.y &&
+                          q.y <= g.bbox_max.y && q.z >= g.bbox_min.z && q.z <= g.bbox_max.z;
+      if (in_box && g.inside->contains(q)) return false;
+    }
+    return true;
+  };
+  // Tank walls continue the liquid's lattice (sampleTankWalls): its own lattice is the rest
+  // state there. An obstacle's surface cuts the lattice anywhere: two interleaved lattices (a
+  // body-centred one) average out where it cuts.
+  const double s = scene.sph.spacing;
+  const Vec3 wall_shifts[] = {{0.0, 0.0, 0.0}};
+  const Vec3 obstacle_shifts[] = {{0.0, 0.0, 0.0}, {0.5 * s, 0.5 * s, 0.5 * s}};
+  computeBoundaryFillScales(state, in_liquid, scene.tank.min, wall_shifts, obstacle_shifts);
+}
+
 std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
                                                    std::vector<ObstacleGeometry>* geometry) {
   // The grid covers walls and liquid domain with one kernel radius to spare on every side.
@@ -200,6 +225,8 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   Domain grid_box{scene.domain.min - pad, scene.domain.max + pad};
   auto state =
       std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
+  std::vector<ObstacleGeometry> local_geometry;
+  if (!geometry) geometry = &local_geometry;
   state->fault_limits = scene.fault_limits;
   state->surface_tension = scene.surface_tension;
   state->wake = scene.wake;
@@ -213,13 +240,14 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   }
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
-    addObstacle(scene, k, obstacleSurface(scene, k, geometry ? &geometry->emplace_back() : nullptr),
-                *state);
+    addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
   removeLiquidAtObstacles(scene, state->boundary, state->fluid);
   if (scene.channel) state->channel = makeChannel(scene, state->fluid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);
   computeBoundaryVolumes(*state);
+  if (scene.sph.boundary_pressure == BoundaryPressure::kGhost)
+    setBoundaryFillScales(scene, *geometry, *state);
   state->boundary_moved = false;
   return state;
 }

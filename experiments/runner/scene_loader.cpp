@@ -20,6 +20,10 @@ void readFluid(JsonReader r, SphParameters& p) {
       r.number("boundary_viscosity_alpha", p.boundary_viscosity_alpha, Range::closed(0.0, 10.0));
   p.clamp_negative_pressure = r.boolean("clamp_negative_pressure", p.clamp_negative_pressure);
   p.dynamic_viscosity = r.number("dynamic_viscosity", p.dynamic_viscosity, Range::positive());
+  const std::string bp = r.choice("boundary_pressure", "ghost", {"ghost", "mirrored", "akinci"});
+  p.boundary_pressure = bp == "mirrored" ? BoundaryPressure::kMirrored
+                        : bp == "akinci" ? BoundaryPressure::kAkinci
+                                         : BoundaryPressure::kGhost;
   r.rejectUnknownKeys();
 }
 

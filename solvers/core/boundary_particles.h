@@ -24,6 +24,12 @@ struct BoundaryParticles {
   // m; the obstacle's width across the flow in the horizontal section through b (Eq. 4's L_i);
   // 0 for tank walls.
   std::vector<double> characteristic_length;
+  // Ghost boundary pressure (sph/boundary_pressure.h): kappa_b (dimensionless, set once when
+  // the scene is built) scales the liquid's share of b's kernel sum to b's density rho_b
+  // (kg/m^3); p_b (Pa) is Tait's pressure of rho_b, clamped at 0. Both are recomputed per step.
+  std::vector<double> fill_scale;
+  std::vector<double> density;
+  std::vector<double> pressure;
 
   std::size_t size() const { return position.size(); }
 
@@ -36,6 +42,9 @@ struct BoundaryParticles {
     psi.push_back(0.0);
     body.push_back(body_index);
     characteristic_length.push_back(0.0);
+    fill_scale.push_back(0.0);
+    density.push_back(0.0);
+    pressure.push_back(0.0);
   }
 };
 

@@ -6,6 +6,18 @@
 
 namespace wake {
 
+// How the pressure of a boundary particle b enters the liquid's momentum equation,
+// a_i -= sum_b Psi_b (p_i / rho_i^2 + P_b) gradW_ib (sph/pressure_viscosity_forces.h):
+// - kGhost (default): P_b = p_b / rho_b^2 with b's own density rho_b = kappa_b sum_j m_j W_bj
+//   and p_b = max(Tait(rho_b), 0) (sph/boundary_pressure.h). The force is then the gradient of
+//   the liquid's and the walls' internal energy (variational SPH, Monaghan 2005 Sec. 3.4;
+//   Bonet & Lok 1999): energy is conserved, and a resting column gets the hydrostatic pressure.
+// - kMirrored: P_b = p_i / rho0^2 (pressure mirroring, p_b = p_i, rho_b = rho0). Not the
+//   gradient of any energy: measured to feed a resting tank at low viscosity until it blows up.
+// - kAkinci: P_b = 0 (Akinci et al. 2012 Eq. 10 as printed). Conserves energy, but a resting
+//   column needs about twice the hydrostatic pressure in its bottom layer.
+enum class BoundaryPressure { kGhost, kMirrored, kAkinci };
+
 struct SphParameters {
   double rest_density = 1000.0;            // rho0, kg/m^3
   Vec3 gravity{0.0, 0.0, -9.81};           // m/s^2 (z is up)
@@ -17,6 +29,7 @@ struct SphParameters {
   double support_radius = 0.1;             // h, m: the kernel is zero at r >= h
   double spacing = 0.05;                   // initial particle spacing, m (h/2 gives ~33 neighbours)
   double dynamic_viscosity = 1.0;          // mu, Pa s: only used in the Reynolds number (Eq. 4)
+  BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
 };
 
 struct TimeStepParameters {

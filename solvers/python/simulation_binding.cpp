@@ -25,6 +25,7 @@
 #include "runner/run_loop.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "sph/energy_budget.h"
 #include "variants/variant_registry.h"
 
 namespace py = pybind11;
@@ -226,6 +227,25 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def_property_readonly(
       "ids", [](const py::object& s) { return scalarView(stateOf(s).fluid.id, s); },
       "(N,) uint32, stable particle ids");
+  c.def(
+      "energy",
+      [](const PySimulation& s) {
+        const EnergyBudget e = energyBudget(s.sim().state());
+        py::dict d;
+        d["kinetic"] = e.kinetic;
+        d["gravitational"] = e.gravitational;
+        d["internal"] = e.internal;
+        d["wall_internal"] = e.wall_internal;
+        d["total"] = e.total();
+        return d;
+      },
+      "The liquid's energy after the last step, J: kinetic, gravitational (zero at z = 0), "
+      "internal (Tait), wall_internal (ghost boundary pressure) and total (sph/energy_budget.h).");
+  c.def_property_readonly(
+      "boundary_pressure",
+      [](const py::object& s) { return scalarView(stateOf(s).boundary.pressure, s); },
+      "(B,) float64, Pa: the boundary particles' ghost pressure of the last step (0 unless "
+      "fluid.boundary_pressure is ghost)");
   c.def_property_readonly(
       "boundary_positions",
       [](const py::object& s) { return vectorView(stateOf(s).boundary.position, s); },

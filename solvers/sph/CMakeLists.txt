@@ -2,6 +2,8 @@ add_library(wake_sph STATIC
   neighbour_update.cpp
   akinci_boundary.cpp
   summation_density.cpp
+  boundary_pressure.cpp
+  energy_budget.cpp
   tait_equation_of_state.cpp
   pressure_viscosity_forces.cpp
   time_step_control.cpp

@@ -33,6 +33,15 @@ void computePressureViscosityForces(SimulationState& state) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i)
     pressure_term[i] = f.pressure[i] / (f.density[i] * f.density[i]);
+  // The boundary's own pressure term P_b of a_i -= sum_b Psi_b (p_i/rho_i^2 + P_b) gradW_ib
+  // (core/sph_parameters.h, BoundaryPressure): per boundary particle for kGhost, p_i / rho0^2 of
+  // the liquid particle for kMirrored, nothing for kAkinci.
+  const bool ghost = prm.boundary_pressure == BoundaryPressure::kGhost;
+  const double mirror = prm.boundary_pressure == BoundaryPressure::kMirrored ? inv_rho0_sq : 0.0;
+  std::vector<double> boundary_term(b.size(), 0.0);
+  if (ghost && b.pressure.size() == b.size())
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if (b.density[k] > 0.0) boundary_term[k] = b.pressure[k] / (b.density[k] * b.density[k]);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], vi = f.velocity[i];
@@ -51,14 +60,15 @@ void computePressureViscosityForces(SimulationState& state) {
       a -= xij * (dW.num * f.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
     }
     const double visc_b = visc_boundary / rho_i;
-    const double mirrored = pi_term + f.pressure[i] * inv_rho0_sq;
+    const double own = pi_term + f.pressure[i] * mirror;
     for (std::uint32_t k : state.boundary_neighbours.of(i)) {
       const Vec3 xib = xi - b.position[k];
       const double r2 = squaredNorm(xib);
       const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
       const double soft_r2 = r2 + eps_h2;
       const double friction = -visc_b * approachingRate(vi - b.velocity[k], xib);
-      a -= xib * (dW.num * b.psi[k] * (mirrored * soft_r2 + friction) / (dW.den * soft_r2));
+      const double pressure = own + boundary_term[k];
+      a -= xib * (dW.num * b.psi[k] * (pressure * soft_r2 + friction) / (dW.den * soft_r2));
     }
     f.acceleration[i] = a;
   }

@@ -5,11 +5,10 @@
 // - Monaghan artificial viscosity, Becker & Teschner 2007 Eq. 9-10:
 //     a_i -= sum_j m_j Pi_ij gradW_ij, Pi_ij = -nu v_ij.x_ij / (|x_ij|^2 + 0.01 h^2) for
 //     v_ij.x_ij < 0, nu = 2 alpha h c / (rho_i + rho_j);
-// - boundary pressure with pressure mirroring: a_i -= sum_b Psi_b (p_i/rho_i^2 + p_i/rho0^2)
-//   gradW_ib, i.e. the symmetric pair term with p_b = p_i, rho_b = rho0. Akinci 2012 Eq. 10
-//   keeps only p_i/rho_i^2, which supplies half the force a liquid neighbour at the same
-//   pressure would: a resting column then needs about twice the hydrostatic pressure in its
-//   bottom layer (measured: 1.8x). The mirrored form gives the hydrostatic value.
+// - boundary pressure: a_i -= sum_b Psi_b (p_i/rho_i^2 + P_b) gradW_ib, Akinci 2012 Eq. 10
+//   with the boundary's own term P_b chosen by SphParameters::boundary_pressure: the ghost
+//   pressure p_b / rho_b^2 of sph/boundary_pressure.h (default; energy-conserving), pressure
+//   mirroring p_i / rho0^2, or none (Eq. 10 as printed).
 // - boundary friction, Akinci 2012 Eq. 11-13: a_i -= sum_b Psi_b Pi_ib gradW_ib with
 //   nu = alpha_b h c / (2 rho_i) and the relative velocity v_i - v_b.
 // h is the kernel's support radius here (the scene's alpha values are tuned for it).

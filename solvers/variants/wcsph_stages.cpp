@@ -3,6 +3,7 @@
 #include "core/fault_check.h"
 #include "core/simulation_state.h"
 #include "sph/akinci_boundary.h"
+#include "sph/boundary_pressure.h"
 #include "sph/channel_flow_stages.h"
 #include "sph/neighbour_update.h"
 #include "sph/obstacle_motion.h"
@@ -21,6 +22,8 @@ void appendSphForceStages(Pipeline& p, const SimulationState& state) {
   p.append(
       {"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
   p.append({"density", TimingColumn::kSphSolver, computeSummationDensity});
+  if (state.sph.boundary_pressure == BoundaryPressure::kGhost && state.boundary.size() > 0)
+    p.append({"boundary pressure", TimingColumn::kSphSolver, computeBoundaryPressure});
   p.append({"equation of state", TimingColumn::kSphSolver, computeTaitPressure});
   p.append(
       {"pressure and viscosity forces", TimingColumn::kSphSolver, computePressureViscosityForces});
