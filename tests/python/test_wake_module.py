@@ -306,3 +306,25 @@ def test_vortex_particles_and_plain_wcsph_have_no_filaments():
     assert plain.wake_diagnostics()["separation_points"] == 0
     lo, hi = plain.wake_region()
     assert lo[0] > hi[0]  # no wake stage: empty box
+
+
+def test_energy_matches_the_views_and_the_boundary_pressure_is_exposed():
+    """sim.energy() against numpy sums over the views (kinetic, gravitational) and its own total;
+    the ghost boundary pressure is non-negative and positive on the wetted floor."""
+    doc = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    sim = wake.Simulation(doc, threads=1)
+    sim.step(5)
+    e = sim.energy()
+    spacing = doc["discretisation"]["spacing"]
+    m = 1000.0 * spacing ** 3
+    v, x = sim.velocities, sim.positions
+    assert e["kinetic"] == pytest.approx(0.5 * m * (v ** 2).sum(), rel=1e-12)
+    assert e["gravitational"] == pytest.approx(9.81 * m * x[:, 2].sum(), rel=1e-12)
+    parts = e["kinetic"] + e["gravitational"] + e["internal"] + e["wall_internal"]
+    assert e["total"] == pytest.approx(parts, rel=1e-14)
+    assert e["internal"] > 0 and e["wall_internal"] > 0  # the column is compressed by its weight
+    pb = sim.boundary_pressure
+    assert pb.shape == (sim.boundary_count,)
+    assert (pb >= 0).all()
+    floor = (sim.boundary_positions[:, 2] < 0) & (sim.boundary_positions[:, 2] > -spacing)
+    assert pb[floor].max() > 0.5 * 1000.0 * 9.81 * 0.5  # about rho0 g H under 0.5 m of water

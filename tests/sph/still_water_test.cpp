@@ -47,24 +47,57 @@ RestingRun restingTank(double alpha, double seconds) {
 }
 
 // alpha = 0: nothing dissipates, so the energy the start releases (the lattice settling, about
-// 0.7 J of 440 J) stays as motion; what must not happen is growth. Measured over 10 s: max speed
-// 0.23-0.29 m/s, energy spread 0.02 J (adaptive dt). The bound: 1 % of the internal energy
-// for the energy, 1 m/s (a thirtieth of c) for the speed.
-TEST(StillWater, InviscidTankKeepsItsEnergyForTenSeconds) {
-  const RestingRun r = restingTank(0.0, 10.0);
+// 0.7 J of the tank's 440 J) stays as motion; what must not happen is growth. Measured with this
+// test run to 10 s: energy spread 0.35 J (symplectic Euler's error at the adaptive dt), max speed
+// after 1 s 0.2-0.3 m/s. With mirroring the tank gains 116 J in 0.3 s. CI runs 3 s (the 10 s
+// run takes minutes); bounds: 1 J, and 1 m/s (a thirtieth of c).
+TEST(StillWater, InviscidTankKeepsItsEnergy) {
+  const RestingRun r = restingTank(0.0, 3.0);
   RecordProperty("max_speed_after_1s", std::to_string(r.max_speed_after_1s));
   RecordProperty("energy_spread", std::to_string(r.energy_spread));
-  EXPECT_LT(r.energy_spread, 0.01 * r.internal_energy + 0.05);
+  EXPECT_LT(r.energy_spread, 1.0);
   EXPECT_LT(r.max_speed_after_1s, 1.0);
 }
 
-// alpha = 0.01: the settling energy is damped; measured max speed after 1 s 0.13 m/s, below
-// 0.07 m/s after 2.5 s.
+// alpha = 0.01: the settling energy is damped (10 s: max speed after 1 s below 0.2 m/s; a
+// Python run of the module: 0.13 m/s at 1-2 s, below 0.07 m/s after 2.5 s). CI runs 3 s.
 TEST(StillWater, LowViscosityTankComesToRest) {
-  const RestingRun r = restingTank(0.01, 10.0);
+  const RestingRun r = restingTank(0.01, 3.0);
   RecordProperty("max_speed_after_1s", std::to_string(r.max_speed_after_1s));
   EXPECT_LT(r.max_speed_after_1s, 0.2);
 }
+
+}  // namespace
+}  // namespace wake
+
+namespace wake {
+namespace {
+
+// The obstacle scenes at alpha = 0.02 (their shipped 0.05 was the lowest that survived with
+// pressure mirroring: at 0.02 the static cylinder left its domain at 4.1 s). Each runs its
+// whole scene time; measured max speed 2.4-2.8 m/s against v0 = 1.5 m/s (static cylinder,
+// bunny) and 2.0-2.5 m/s (towed cylinder at 1.5 m/s). Bound: 4 v0, far below a blow-up.
+class ObstacleSceneAtLowViscosity : public testing::TestWithParam<const char*> {};
+
+TEST_P(ObstacleSceneAtLowViscosity, RunsItsWholeSceneTime) {
+  std::ifstream in(test::scenePath(GetParam()));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["fluid"]["viscosity_alpha"] = 0.02;
+  doc["fluid"]["boundary_viscosity_alpha"] = 0.02;
+  const SceneConfig scene = parseScene(doc, test::scenePath(GetParam()));
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
+  double max_speed = 0.0;
+  while (sim.state().time < scene.end_time) {
+    ASSERT_NO_THROW(sim.step()) << "t = " << sim.state().time;
+    max_speed = std::max(max_speed, sim.state().stats.max_speed);
+  }
+  RecordProperty("max_speed", std::to_string(max_speed));
+  EXPECT_LT(max_speed, 4.0 * 1.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(QuickScenes, ObstacleSceneAtLowViscosity,
+                         testing::Values("cylinder_static_quick", "bunny_quick",
+                                         "cylinder_moving_quick"));
 
 }  // namespace
 }  // namespace wake
