@@ -9,6 +9,7 @@
 #include "runner/scene_error.h"
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"
+#include "sph/tait_equation_of_state.h"
 
 namespace wake {
 
@@ -66,8 +67,7 @@ void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidPa
   // column does not first fall and then ring acoustically for seconds.
   std::vector<double> z(nz), rho(nz, sph.rest_density);
   const double top = block.min.z + nz * s;
-  const double stiffness =
-      sph.rest_density * sph.speed_of_sound * sph.speed_of_sound / sph.tait_exponent;
+  const double stiffness = taitStiffness(sph);
   const double g = -sph.gravity.z;
   double zk = top;  // walk down from the surface, each layer's thickness s rho0 / rho
   for (int k = nz - 1; k >= 0; --k) {
@@ -139,8 +139,8 @@ void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& 
         {body, first, surface.positions.size(), surface.positions, o.path});
 }
 
-void removeLiquidAtObstacles(const SceneConfig& scene, const BoundaryParticles& boundary,
-                             FluidParticles& fluid) {
+void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
+                             const BoundaryParticles& boundary, FluidParticles& fluid) {
   std::vector<Vec3> obstacle_points;
   for (std::size_t b = 0; b < boundary.size(); ++b)
     if (boundary.body[b] != 0) obstacle_points.push_back(boundary.position[b]);
@@ -154,11 +154,9 @@ void removeLiquidAtObstacles(const SceneConfig& scene, const BoundaryParticles& 
   grid.query(fluid.position, near);
   std::vector<std::uint8_t> remove(fluid.size(), 0);
   for (std::size_t i = 0; i < fluid.size(); ++i) remove[i] = near.of(i).empty() ? 0 : 1;
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
-    const MeshInsideTest inside(placedObstacleMesh(scene, k));
+  for (const ObstacleGeometry& g : bodies)
     for (std::size_t i = 0; i < fluid.size(); ++i)
-      if (!remove[i] && inside.contains(fluid.position[i])) remove[i] = 1;
-  }
+      if (!remove[i] && g.contains(fluid.position[i])) remove[i] = 1;
   fluid.removeIf(remove);
   // Ids stay 0..N-1 in lattice order, so frames of different scenes line up.
   for (std::size_t i = 0; i < fluid.size(); ++i) fluid.id[i] = static_cast<std::uint32_t>(i);
@@ -201,11 +199,8 @@ void setBoundaryFillScales(const SceneConfig& scene, const std::vector<ObstacleG
   const auto in_liquid = [&](const Vec3& q) {
     for (int a = 0; a < 3; ++a)
       if (!(q[a] > interior.min[a] && q[a] < interior.max[a])) return false;
-    for (const ObstacleGeometry& g : bodies) {
-      const bool in_box = q.x >= g.bbox_min.x && q.x <= g.bbox_max.x && q.y >= g.bbox_min.y &&
-                          q.y <= g.bbox_max.y && q.z >= g.bbox_min.z && q.z <= g.bbox_max.z;
-      if (in_box && g.inside->contains(q)) return false;
-    }
+    for (const ObstacleGeometry& g : bodies)
+      if (g.contains(q)) return false;
     return true;
   };
   // Tank walls continue the liquid's lattice (sampleTankWalls): its own lattice is the rest
@@ -241,7 +236,7 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
-  removeLiquidAtObstacles(scene, state->boundary, state->fluid);
+  removeLiquidAtObstacles(scene, *geometry, state->boundary, state->fluid);
   if (scene.channel) state->channel = makeChannel(scene, state->fluid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);

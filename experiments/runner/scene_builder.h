@@ -26,6 +26,14 @@ struct ObstacleGeometry {
   std::shared_ptr<const MeshInsideTest> inside;  // the placed mesh at t = 0
   Vec3 bbox_min, bbox_max;                       // m, at t = 0
   PrescribedPath path = PrescribedPath::rest();
+
+  // Whether x (m, in the body's position at t = 0) lies inside the mesh; the box test first
+  // spares the mesh query for points far from the body.
+  bool contains(const Vec3& x) const {
+    const bool in_box = x.x >= bbox_min.x && x.x <= bbox_max.x && x.y >= bbox_min.y &&
+                        x.y <= bbox_max.y && x.z >= bbox_min.z && x.z <= bbox_max.z;
+    return in_box && inside->contains(x);
+  }
 };
 
 // Obstacle k's closed mesh at its placement (throws SceneError naming it for a bad mesh).
@@ -36,10 +44,10 @@ SampledSurface obstacleSurface(const SceneConfig& scene, std::size_t k, Obstacle
 // Appends its boundary particles as body k + 1 (and a moving body if its path moves).
 void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& surface,
                  SimulationState& state);
-// Removes liquid inside obstacles or within 3/4 spacing of their boundary particles; renumbers
-// the ids 0..N-1.
-void removeLiquidAtObstacles(const SceneConfig& scene, const BoundaryParticles& boundary,
-                             FluidParticles& fluid);
+// Removes liquid inside obstacles (`bodies`, at t = 0) or within 3/4 spacing of their boundary
+// particles; renumbers the ids 0..N-1.
+void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
+                             const BoundaryParticles& boundary, FluidParticles& fluid);
 // Inflow lattice and bookkeeping of an open channel.
 ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid);
 

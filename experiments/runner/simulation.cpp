@@ -29,10 +29,7 @@ std::size_t Simulation::liquidInsideObstacles() const {
     const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static) reduction(+ : inside)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const Vec3 x = f.position[i] - shift;
-      const bool in_box = x.x >= g.bbox_min.x && x.x <= g.bbox_max.x && x.y >= g.bbox_min.y &&
-                          x.y <= g.bbox_max.y && x.z >= g.bbox_min.z && x.z <= g.bbox_max.z;
-      if (in_box && g.inside->contains(x)) ++inside;
+      if (g.contains(f.position[i] - shift)) ++inside;
     }
   }
   return inside;

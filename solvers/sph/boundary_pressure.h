@@ -37,7 +37,7 @@ void computeBoundaryFillScales(SimulationState& state,
                                std::span<const Vec3> obstacle_shifts);
 
 // Per step, after the liquid's neighbour lists are current: rho_b and p_b of every boundary
-// particle (state.boundary.density, .pressure), from the liquid -> boundary lists transposed.
+// particle (state.boundary.density, .pressure), scattered from the liquid -> boundary lists.
 void computeBoundaryPressure(SimulationState& state);
 
 }  // namespace wake

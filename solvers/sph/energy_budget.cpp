@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/simulation_state.h"
+#include "sph/tait_equation_of_state.h"
 
 namespace wake {
 
@@ -10,7 +11,7 @@ double taitInternalEnergy(double density, const SphParameters& params, bool clam
   const double rho0 = params.rest_density, gamma = params.tait_exponent;
   const double x = density / rho0;
   if ((clamped || params.clamp_negative_pressure) && x <= 1.0) return 0.0;
-  const double stiffness = rho0 * params.speed_of_sound * params.speed_of_sound / gamma;
+  const double stiffness = taitStiffness(params);
   // B/rho0 [ (x^(gamma-1) - 1) / (gamma - 1) + 1/x - 1 ], its gamma -> 1 limit ln x + 1/x - 1.
   const double growth =
       gamma == 1.0 ? std::log(x) : (std::pow(x, gamma - 1.0) - 1.0) / (gamma - 1.0);

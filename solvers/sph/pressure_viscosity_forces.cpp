@@ -36,12 +36,15 @@ void computePressureViscosityForces(SimulationState& state) {
   // The boundary's own pressure term P_b of a_i -= sum_b Psi_b (p_i/rho_i^2 + P_b) gradW_ib
   // (core/sph_parameters.h, BoundaryPressure): per boundary particle for kGhost, p_i / rho0^2 of
   // the liquid particle for kMirrored, nothing for kAkinci.
-  const bool ghost = prm.boundary_pressure == BoundaryPressure::kGhost;
+  // States built by hand without the "boundary pressure" stage have no ghost pressure.
+  const bool ghost =
+      prm.boundary_pressure == BoundaryPressure::kGhost && b.pressure.size() == b.size();
   const double mirror = prm.boundary_pressure == BoundaryPressure::kMirrored ? inv_rho0_sq : 0.0;
-  std::vector<double> boundary_term(b.size(), 0.0);
-  if (ghost && b.pressure.size() == b.size())
-    for (std::size_t k = 0; k < b.size(); ++k)
-      if (b.density[k] > 0.0) boundary_term[k] = b.pressure[k] / (b.density[k] * b.density[k]);
+  std::vector<double> boundary_term(ghost ? b.size() : 0);
+  const auto nb = static_cast<std::ptrdiff_t>(boundary_term.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < nb; ++k)
+    boundary_term[k] = b.density[k] > 0.0 ? b.pressure[k] / (b.density[k] * b.density[k]) : 0.0;
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], vi = f.velocity[i];
@@ -67,7 +70,7 @@ void computePressureViscosityForces(SimulationState& state) {
       const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
       const double soft_r2 = r2 + eps_h2;
       const double friction = -visc_b * approachingRate(vi - b.velocity[k], xib);
-      const double pressure = own + boundary_term[k];
+      const double pressure = ghost ? own + boundary_term[k] : own;
       a -= xib * (dW.num * b.psi[k] * (pressure * soft_r2 + friction) / (dW.den * soft_r2));
     }
     f.acceleration[i] = a;

@@ -7,9 +7,12 @@
 
 namespace wake {
 
+double taitStiffness(const SphParameters& params) {
+  return params.rest_density * params.speed_of_sound * params.speed_of_sound / params.tait_exponent;
+}
+
 double taitPressure(double density, const SphParameters& params) {
-  const double stiffness =
-      params.rest_density * params.speed_of_sound * params.speed_of_sound / params.tait_exponent;
+  const double stiffness = taitStiffness(params);
   const double ratio = density / params.rest_density;
   // gamma = 7 is the common case: repeated squaring is exact and much cheaper than std::pow.
   const double powered = params.tait_exponent == 7.0

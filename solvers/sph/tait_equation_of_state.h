@@ -7,6 +7,8 @@ namespace wake {
 struct SimulationState;
 struct SphParameters;
 
+// B = rho0 c^2 / gamma, Pa.
+double taitStiffness(const SphParameters& params);
 double taitPressure(double density, const SphParameters& params);
 void computeTaitPressure(SimulationState& state);
 
