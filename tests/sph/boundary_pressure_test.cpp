@@ -127,16 +127,60 @@ double energyDrift(const std::string& boundary_pressure, double seconds) {
   return drift;
 }
 
-// With alpha = 0 every force of the ghost form derives from E: a resting tank keeps E to a
-// hundredth of its internal energy (~0.9 J here) over half a second at a fixed small dt
-// (measured: 0.004 J). Pressure mirroring is not such a gradient: the same tank gains energy
-// (measured: +15 J by 0.2 s, +128 J by 0.3 s, then it blows up). The defect this option fixes.
-TEST(EnergyBudget, InviscidRestingTankConservesEnergyWithGhostPressureOnly) {
+// With alpha = 0 every pressure force of the ghost form (and of Akinci's Eq. 10 alone) derives
+// from E: a resting tank keeps E to a hundredth of its internal energy (~0.9 J here) over half a
+// second at a fixed small dt (measured: ghost 0.007 J, akinci 0.028 J). Pressure mirroring is not
+// such a gradient: the same tank gains energy (measured: +116 J by 0.3 s, then it blows up). The
+// defect the ghost option fixes.
+TEST(EnergyBudget, InviscidRestingTankConservesEnergyUnlessPressureIsMirrored) {
   const double ghost = energyDrift("ghost", 0.5), mirrored = energyDrift("mirrored", 0.3);
-  std::printf("energy drift: ghost %.4g J over 0.5 s, mirrored %.4g J over 0.3 s\n", ghost,
-              mirrored);
+  const double akinci = energyDrift("akinci", 0.5);
+  std::printf("energy drift: ghost %.4g J, akinci %.4g J over 0.5 s, mirrored %.4g J over 0.3 s\n",
+              ghost, akinci, mirrored);
   EXPECT_LT(ghost, 0.01);
+  // Akinci's column settles (its bottom layer must compress to twice the hydrostatic
+  // pressure), so it moves more and the integrator's error is larger: measured 0.028 J.
+  EXPECT_LT(akinci, 0.05);
   EXPECT_GT(mirrored, 10.0);
+}
+
+// What the ghost term adds to Akinci's Eq. 10: the boundary's own pressure. Without it
+// (`akinci`) the wall pushes with half the force a liquid neighbour at the same pressure would,
+// so the bottom layer of a resting column compresses until its pressure is about twice the
+// hydrostatic value; the ghost term gives the hydrostatic value. Mean over 1-2 s at the scene's
+// alpha 0.02, as in HydrostaticTank; bottom layer by initial lattice position.
+double bottomLayerPressureRatio(const std::string& boundary_pressure) {
+  nlohmann::json doc = restingTank(boundary_pressure, 0.02);
+  const SceneConfig scene = parseScene(doc, "<resting tank>");
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
+  const FluidParticles& f = sim.state().fluid;
+  const double s = scene.sph.spacing;
+  std::vector<bool> bottom(f.size());
+  double count = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if ((bottom[f.id[i]] = f.position[i].z < s)) count += 1.0;
+  const double area = 0.6 * 0.6;
+  const double depth = (static_cast<double>(f.size()) - 0.5 * count) * s * s * s / area;
+  double sum = 0.0;
+  int samples = 0;
+  while (sim.state().time < 2.0) {
+    sim.step();
+    if (sim.state().time < 1.0) continue;
+    double p = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (bottom[f.id[i]]) p += f.pressure[i];
+    sum += p / count;
+    ++samples;
+  }
+  return sum / samples / (scene.sph.rest_density * -scene.sph.gravity.z * depth);
+}
+
+TEST(GhostBoundaryPressure, GivesTheHydrostaticBottomLayerWhereAkinciAloneDoublesIt) {
+  const double ghost = bottomLayerPressureRatio("ghost");
+  const double akinci = bottomLayerPressureRatio("akinci");
+  std::printf("bottom layer p / (rho0 g depth): ghost %.3f, akinci %.3f\n", ghost, akinci);
+  EXPECT_NEAR(ghost, 1.0, 0.05);
+  EXPECT_GT(akinci, 1.5);
 }
 
 }  // namespace

@@ -47,10 +47,10 @@ RestingRun restingTank(double alpha, double seconds) {
 }
 
 // alpha = 0: nothing dissipates, so the energy the start releases (the lattice settling, about
-// 0.7 J of the tank's 440 J) stays as motion; what must not happen is growth. Measured with this
-// test run to 10 s: energy spread 0.35 J (symplectic Euler's error at the adaptive dt), max speed
-// after 1 s 0.2-0.3 m/s. With mirroring the tank gains 116 J in 0.3 s. CI runs 3 s (the 10 s
-// run takes minutes); bounds: 1 J, and 1 m/s (a thirtieth of c).
+// 0.7 J of the tank's 440 J) stays as motion; what must not happen is growth. Measured over 3 s:
+// energy spread 0.074 J (symplectic Euler's error at the adaptive dt), max speed after 1 s
+// 0.34 m/s; run to 10 s: spread 0.35 J. With mirroring the tank gains 116 J in 0.3 s. CI runs
+// 3 s (the 10 s run takes minutes); bounds: 1 J, and 1 m/s (a thirtieth of c).
 TEST(StillWater, InviscidTankKeepsItsEnergy) {
   const RestingRun r = restingTank(0.0, 3.0);
   RecordProperty("max_speed_after_1s", std::to_string(r.max_speed_after_1s));
@@ -59,8 +59,9 @@ TEST(StillWater, InviscidTankKeepsItsEnergy) {
   EXPECT_LT(r.max_speed_after_1s, 1.0);
 }
 
-// alpha = 0.01: the settling energy is damped (10 s: max speed after 1 s below 0.2 m/s; a
-// Python run of the module: 0.13 m/s at 1-2 s, below 0.07 m/s after 2.5 s). CI runs 3 s.
+// alpha = 0.01: the settling energy is damped. Measured max speed after 1 s, every step: 0.16 m/s
+// over 3 s (and below 0.2 m/s over 10 s); sampled every 0.5 s (run_low_viscosity.py): 0.08-0.10
+// m/s at 1-2 s, 0.06 m/s at 2.5-3 s. CI runs 3 s.
 TEST(StillWater, LowViscosityTankComesToRest) {
   const RestingRun r = restingTank(0.01, 3.0);
   RecordProperty("max_speed_after_1s", std::to_string(r.max_speed_after_1s));
@@ -75,8 +76,8 @@ namespace {
 
 // The obstacle scenes at alpha = 0.02 (their shipped 0.05 was the lowest that survived with
 // pressure mirroring: at 0.02 the static cylinder left its domain at 4.1 s). Each runs its
-// whole scene time; measured max speed 2.4-2.8 m/s against v0 = 1.5 m/s (static cylinder,
-// bunny) and 2.0-2.5 m/s (towed cylinder at 1.5 m/s). Bound: 4 v0, far below a blow-up.
+// whole scene time; measured max speed over every step 3.53 (static cylinder), 3.68 (bunny),
+// 3.62 m/s (towed cylinder) at v0 = 1.5 m/s. Bound: 4 v0, far below a blow-up.
 class ObstacleSceneAtLowViscosity : public testing::TestWithParam<const char*> {};
 
 TEST_P(ObstacleSceneAtLowViscosity, RunsItsWholeSceneTime) {

@@ -1,0 +1,85 @@
+"""Runs a shipped scene at a chosen artificial viscosity (and optionally twice the resolution)
+through the `wake` module and prints whether it survives its scene time, with the maximum liquid
+speed every half second and the energy budget at the end (README "Still water at low viscosity").
+
+    /usr/bin/python3 experiments/matrix/run_low_viscosity.py cylinder_static_quick --alpha 0.02
+    /usr/bin/python3 experiments/matrix/run_low_viscosity.py cylinder_static_quick --alpha 0.02 --fine
+    /usr/bin/python3 experiments/matrix/run_low_viscosity.py hydrostatic_quick --alpha 0.01 --time 3
+
+--alpha sets fluid.viscosity_alpha and fluid.boundary_viscosity_alpha; --fine halves the liquid
+and obstacle spacing, the support radius and time.max_dt (8x the liquid particles);
+--boundary-pressure picks fluid.boundary_pressure (ghost, mirrored, akinci).
+The module is taken from $WAKE_PYTHON_DIR, else <repo>/build/python.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENES = ROOT / "experiments" / "scenes"
+
+
+def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str | None) -> dict:
+    doc = copy.deepcopy(json.loads((SCENES / f"{name}.json").read_text()))
+    doc["fluid"]["viscosity_alpha"] = alpha
+    doc["fluid"]["boundary_viscosity_alpha"] = alpha
+    if boundary_pressure:
+        doc["fluid"]["boundary_pressure"] = boundary_pressure
+    if fine:
+        d = doc["discretisation"]
+        d["support_radius"] /= 2
+        if "spacing" in d:
+            d["spacing"] /= 2
+        for o in doc.get("obstacles", []):
+            if "spacing" in o:
+                o["spacing"] /= 2
+        doc["time"]["max_dt"] = doc["time"].get("max_dt", 1e-3) / 2
+    return doc
+
+
+def run(doc: dict, end_time: float, threads: int, interval: float = 0.5) -> dict:
+    """Steps to end_time; returns status ('completed' or the fault's message), liquid count, the
+    (time, max speed) samples and the final energy budget."""
+    sys.path.insert(0, os.environ.get("WAKE_PYTHON_DIR", str(ROOT / "build" / "python")))
+    import wake  # noqa: E402
+
+    sim = wake.Simulation(doc, threads=threads)
+    samples = []
+    status = "completed"
+    try:
+        while sim.time < end_time - 1e-12:
+            sim.run_for(min(interval, end_time - sim.time))
+            samples.append((sim.time, float(np.linalg.norm(sim.velocities, axis=1).max())))
+    except wake.SimulationFault as fault:
+        status = f"fault at t = {sim.time:.3f} s: {fault}"
+    return {"status": status, "liquid": sim.liquid_count, "max_speed": samples, "energy": sim.energy()}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("scene")
+    ap.add_argument("--alpha", type=float, required=True)
+    ap.add_argument("--fine", action="store_true")
+    ap.add_argument("--boundary-pressure", choices=("ghost", "mirrored", "akinci"))
+    ap.add_argument("--time", type=float, help="end time, s (default: the scene's time.end_time)")
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args(argv)
+    doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure)
+    end = a.time if a.time else doc["time"]["end_time"]
+    r = run(doc, end, a.threads)
+    print(f"{a.scene} alpha {a.alpha}{' fine' if a.fine else ''}: {r['status']}; "
+          f"{r['liquid']} liquid particles")
+    print("max speed (t s: m/s):", " ".join(f"{t:.1f}: {v:.2f}" for t, v in r["max_speed"]))
+    print("energy (J):", ", ".join(f"{k} {v:.4g}" for k, v in r["energy"].items()))
+    return 0 if r["status"] == "completed" else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,43 @@
+"""run_low_viscosity.py: the scene document it derives, and a short run of the resting tank in
+which the ghost boundary pressure keeps the inviscid tank's energy and mirroring does not."""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[2]
+sys.path.insert(0, str(HERE.parent))
+import run_low_viscosity  # noqa: E402
+
+MODULE_DIR = Path(os.environ.get("WAKE_PYTHON_DIR", REPO / "build" / "python"))
+needs_module = pytest.mark.skipif(
+    not os.environ.get("WAKE_REQUIRE_MODULE") and not any(MODULE_DIR.glob("wake*.so")),
+    reason=f"wake module not built in {MODULE_DIR}")
+
+
+def test_fine_halves_every_length_and_alpha_is_set_on_both_terms():
+    quick = run_low_viscosity.scene_document("cylinder_static_quick", 0.02, False, None)
+    fine = run_low_viscosity.scene_document("cylinder_static_quick", 0.02, True, "akinci")
+    assert quick["fluid"]["viscosity_alpha"] == quick["fluid"]["boundary_viscosity_alpha"] == 0.02
+    assert fine["fluid"]["boundary_pressure"] == "akinci"
+    for key in ("support_radius", "spacing"):
+        assert fine["discretisation"][key] == quick["discretisation"][key] / 2
+    assert fine["obstacles"][0]["spacing"] == quick["obstacles"][0]["spacing"] / 2
+    assert fine["time"]["max_dt"] == quick["time"]["max_dt"] / 2
+
+
+@needs_module
+def test_resting_tank_energy_kept_by_ghost_and_fed_by_mirroring():
+    def gained(mode: str) -> float:
+        doc = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, mode)
+        first = run_low_viscosity.run(doc, 0.05, threads=2, interval=0.05)
+        later = run_low_viscosity.run(doc, 0.3, threads=2, interval=0.1)
+        assert later["status"] == "completed" and len(later["max_speed"]) == 3
+        return later["energy"]["total"] - first["energy"]["total"]
+    # Measured: ghost -0.007 J, mirrored +129 J over 0.05-0.3 s (the tank holds 440 J).
+    assert abs(gained("ghost")) < 0.05
+    assert gained("mirrored") > 10.0
