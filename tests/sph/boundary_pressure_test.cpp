@@ -21,6 +21,12 @@
 namespace wake {
 namespace {
 
+// One thread: these runs take seconds each and CTest runs two tests at once on two cores, where
+// two-thread runs wait at every barrier for a descheduled thread (measured: 7 min instead of
+// 40 s). Results do not depend on the thread count
+// (DamBreak.ResultsAreIdenticalForOneAndTwoThreads).
+constexpr int kThreads = 1;
+
 nlohmann::json restingTank(const std::string& boundary_pressure, double alpha) {
   std::ifstream in(test::scenePath("hydrostatic_quick"));
   nlohmann::json doc = nlohmann::json::parse(in);
@@ -116,7 +122,7 @@ TEST(EnergyBudget, TaitInternalEnergyIsThePressureIntegral) {
 double energyDrift(const std::string& boundary_pressure, double seconds) {
   nlohmann::json doc = restingTank(boundary_pressure, 0.0);
   doc["time"] = {{"mode", "fixed"}, {"dt", 2e-4}, {"end_time", seconds}};
-  Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), 2);
+  Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), kThreads);
   sim.step();  // densities by summation from here on
   const double e0 = energyBudget(sim.state()).total();
   double drift = 0.0;
@@ -152,7 +158,7 @@ TEST(EnergyBudget, InviscidRestingTankConservesEnergyUnlessPressureIsMirrored) {
 double bottomLayerPressureRatio(const std::string& boundary_pressure) {
   nlohmann::json doc = restingTank(boundary_pressure, 0.02);
   const SceneConfig scene = parseScene(doc, "<resting tank>");
-  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), kThreads);
   const FluidParticles& f = sim.state().fluid;
   const double s = scene.sph.spacing;
   std::vector<bool> bottom(f.size());

@@ -17,6 +17,12 @@
 namespace wake {
 namespace {
 
+// One thread: these runs take seconds each and CTest runs two tests at once on two cores, where
+// two-thread runs wait at every barrier for a descheduled thread (measured: 7 min instead of
+// 40 s). Results do not depend on the thread count
+// (DamBreak.ResultsAreIdenticalForOneAndTwoThreads).
+constexpr int kThreads = 1;
+
 struct RestingRun {
   double max_speed_after_1s = 0.0;  // m/s
   double energy_spread = 0.0;       // J, max - min of the total energy after the first step
@@ -29,7 +35,7 @@ RestingRun restingTank(double alpha, double seconds) {
   doc["fluid"]["viscosity_alpha"] = alpha;
   doc["fluid"]["boundary_viscosity_alpha"] = alpha;
   doc["time"]["end_time"] = seconds;
-  Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), 2);
+  Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), kThreads);
   sim.step();
   const EnergyBudget first = energyBudget(sim.state());
   RestingRun r;
@@ -86,7 +92,7 @@ TEST_P(ObstacleSceneAtLowViscosity, RunsItsWholeSceneTime) {
   doc["fluid"]["viscosity_alpha"] = 0.02;
   doc["fluid"]["boundary_viscosity_alpha"] = 0.02;
   const SceneConfig scene = parseScene(doc, test::scenePath(GetParam()));
-  Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
+  Simulation sim(scene, "wcsph", makeDefaultRegistry(), kThreads);
   double max_speed = 0.0;
   while (sim.state().time < scene.end_time) {
     ASSERT_NO_THROW(sim.step()) << "t = " << sim.state().time;
