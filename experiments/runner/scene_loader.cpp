@@ -45,6 +45,7 @@ void readTime(JsonReader r, SceneConfig& s) {
   t.max_dt = r.number("max_dt", t.max_dt, Range::positive());
   s.end_time = r.number("end_time", s.end_time, Range::positive());
   s.output_interval = r.number("output_interval", s.output_interval, Range::positive());
+  s.relaxation_time = r.number("relaxation_time", s.relaxation_time, Range::closed(0.0, 100.0));
   r.rejectUnknownKeys();
 }
 

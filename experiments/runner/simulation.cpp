@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include "runner/scene_builder.h"
+#include "sph/start_relaxation.h"
 
 namespace wake {
 
@@ -13,6 +14,7 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
   state_ = buildInitialState(scene_, &obstacles_);
+  relaxation_ = relaxStart(*state_, scene_.relaxation_time);
   pipeline_ = info.make(*state_);
 }
 

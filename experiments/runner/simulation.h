@@ -9,6 +9,7 @@
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
 #include "runner/scene_config.h"
+#include "sph/start_relaxation.h"
 #include "variants/variant_registry.h"
 
 namespace wake {
@@ -32,6 +33,8 @@ class Simulation {
   const SceneConfig& scene() const { return scene_; }
   const std::string& variant() const { return variant_; }
   int threads() const { return threads_; }
+  // What the settling of the start lattice did (scene key time.relaxation_time; all 0 if off).
+  const StartRelaxationReport& relaxation() const { return relaxation_; }
 
   // Liquid particles inside any obstacle now (point-in-mesh tests of the moved meshes); a
   // correct boundary keeps this at 0.
@@ -46,6 +49,7 @@ class Simulation {
   std::vector<ObstacleGeometry> obstacles_;
   Pipeline pipeline_;
   StepTimes last_times_;
+  StartRelaxationReport relaxation_;
 };
 
 }  // namespace wake

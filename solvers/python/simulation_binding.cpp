@@ -242,6 +242,19 @@ read the property again afterwards; a view taken before must not be used.)");
       "The liquid's energy after the last step, J: kinetic, gravitational (zero at z = 0), "
       "internal (Tait), wall_internal (ghost boundary pressure) and total (sph/energy_budget.h).");
   c.def_property_readonly(
+      "relaxation",
+      [](const PySimulation& s) {
+        const StartRelaxationReport& r = s.sim().relaxation();
+        py::dict d;
+        d["steps"] = r.steps;
+        d["quenches"] = r.quenches;
+        d["released_energy"] = r.released_energy;
+        d["final_max_speed"] = r.final_max_speed;
+        return d;
+      },
+      "What settling the start lattice did (time.relaxation_time; sph/start_relaxation.h): "
+      "steps, quenches (FIRE restarts), released_energy (J), final_max_speed (m/s).");
+  c.def_property_readonly(
       "boundary_pressure",
       [](const py::object& s) { return scalarView(stateOf(s).boundary.pressure, s); },
       "(B,) float64, Pa: the boundary particles' ghost pressure of the last step (0 unless "

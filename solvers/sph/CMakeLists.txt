@@ -10,6 +10,7 @@ add_library(wake_sph STATIC
   symplectic_euler.cpp
   obstacle_motion.cpp
   channel_flow_stages.cpp
+  start_relaxation.cpp
 )
 target_link_libraries(wake_sph PUBLIC wake_core)
 wake_set_warnings(wake_sph)

@@ -328,3 +328,18 @@ def test_energy_matches_the_views_and_the_boundary_pressure_is_exposed():
     assert (pb >= 0).all()
     floor = (sim.boundary_positions[:, 2] < 0) & (sim.boundary_positions[:, 2] > -spacing)
     assert pb[floor].max() > 0.5 * 1000.0 * 9.81 * 0.5  # about rho0 g H under 0.5 m of water
+
+
+def test_relaxation_report_says_what_the_settling_did():
+    """time.relaxation_time settles the lattice before t = 0: the report counts steps and the
+    energy released; the clock starts at 0; without the key nothing is done."""
+    doc = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    plain = wake.Simulation(doc, threads=1)
+    assert plain.relaxation["steps"] == 0 and plain.relaxation["released_energy"] == 0.0
+    doc["time"]["relaxation_time"] = 0.05
+    sim = wake.Simulation(doc, threads=1)
+    r = sim.relaxation
+    assert r["steps"] > 20
+    assert r["released_energy"] > 0.0
+    assert sim.time == 0.0 and sim.step_count == 0
+    assert (sim.velocities == 0.0).all()

@@ -29,12 +29,13 @@ struct RestingRun {
   double internal_energy = 0.0;     // J, the liquid's internal energy after the first step
 };
 
-RestingRun restingTank(double alpha, double seconds) {
+RestingRun restingTank(double alpha, double seconds, double relaxation_time = 0.0) {
   std::ifstream in(test::scenePath("hydrostatic_quick"));
   nlohmann::json doc = nlohmann::json::parse(in);
   doc["fluid"]["viscosity_alpha"] = alpha;
   doc["fluid"]["boundary_viscosity_alpha"] = alpha;
   doc["time"]["end_time"] = seconds;
+  doc["time"]["relaxation_time"] = relaxation_time;
   Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), kThreads);
   sim.step();
   const EnergyBudget first = energyBudget(sim.state());
@@ -65,13 +66,19 @@ TEST(StillWater, InviscidTankKeepsItsEnergy) {
   EXPECT_LT(r.max_speed_after_1s, 1.0);
 }
 
-// alpha = 0.01: the settling energy is damped. Measured max speed after 1 s, every step: 0.16 m/s
-// over 3 s (and below 0.2 m/s over 10 s); sampled every 0.5 s (run_low_viscosity.py): 0.08-0.10
-// m/s at 1-2 s, 0.06 m/s at 2.5-3 s. CI runs 3 s.
+// alpha = 0.01: the settling energy is damped, and settling the start lattice first
+// (time.relaxation_time, sph/start_relaxation.h) takes most of it out before t = 0. Measured max
+// speed after 1 s, every step, over 3 s: 0.16 m/s from the lattice (and below 0.2 m/s over 10 s);
+// 0.092 m/s after 1 s of settling (10 s: 0.079 0.079 0.092 then below 0.05 m/s per second;
+// README "Still water"). CI runs 3 s of each.
 TEST(StillWater, LowViscosityTankComesToRest) {
-  const RestingRun r = restingTank(0.01, 3.0);
-  RecordProperty("max_speed_after_1s", std::to_string(r.max_speed_after_1s));
-  EXPECT_LT(r.max_speed_after_1s, 0.2);
+  const RestingRun lattice = restingTank(0.01, 3.0);
+  const RestingRun settled = restingTank(0.01, 3.0, 1.0);
+  RecordProperty("max_speed_after_1s", std::to_string(lattice.max_speed_after_1s));
+  RecordProperty("max_speed_after_1s_settled", std::to_string(settled.max_speed_after_1s));
+  EXPECT_LT(lattice.max_speed_after_1s, 0.2);
+  EXPECT_LT(settled.max_speed_after_1s, 0.1);  // issue 16's bound for the resting tank
+  EXPECT_LT(settled.max_speed_after_1s, 0.7 * lattice.max_speed_after_1s);
 }
 
 }  // namespace

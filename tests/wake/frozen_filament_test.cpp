@@ -96,7 +96,27 @@ Speeds maxLiquidSpeed(const SimulationState& s) {
   return out;
 }
 
+// Mean vertical velocity (total, and the ring's u') of the liquid within 0.04 m of the ring's
+// centre, where the ring's induced velocity is axial (Gamma / 2R = 0.0625 m/s at the centre) and
+// the mean over some 20 particles averages the tank's particle noise out.
+struct AxisFlow {
+  double total = 0.0, induced = 0.0;  // m/s
+};
+AxisFlow axisFlow(const SimulationState& s) {
+  AxisFlow out;
+  int count = 0;
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
+    if (norm(s.fluid.position[i] - Vec3{0.25, 0.25, 0.15}) > 0.04) continue;
+    out.total += s.fluid.velocity[i].z;
+    out.induced += s.fluid.induced_velocity[i].z;
+    ++count;
+  }
+  if (count > 0) out.total /= count, out.induced /= count;
+  return out;
+}
+
 struct RunPeaks {
+  AxisFlow axis;       // after the last step
   double all = 0.0;    // m/s, max |v| after any step
   double early = 0.0;  // m/s, max |v| near the ring over the first 50 steps
   double late = 0.0;   // m/s, max |v| near the ring over the second half
@@ -115,6 +135,7 @@ RunPeaks run(const std::string& variant, const VariantRegistry& registry, double
       if (++peaks.steps > kSteps / 2) peaks.late = std::max(peaks.late, v.near_ring);
       if (peaks.steps <= 50) peaks.early = std::max(peaks.early, v.near_ring);
     }
+    peaks.axis = axisFlow(sim.state());
   } catch (const std::exception& e) {
     std::printf("%s stopped at step %d: %s\n", variant.c_str(), peaks.steps, e.what());
   }
@@ -137,12 +158,19 @@ TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
       "%.3e m/s after %d steps\n",
       kSteps, sph.all, sph.early, sph.late, u_max, replaced.all, replaced.early, replaced.late,
       accumulated.all, accumulated.steps);
+  std::printf("after %d steps, mean v_z at the ring's centre: total %.4e, the ring's u' %.4e m/s\n",
+              kSteps, replaced.axis.total, replaced.axis.induced);
   ASSERT_GT(u_max, 1e-2);  // the ring acts on the liquid
   EXPECT_LT(replaced.all, sph.all + 2.0 * u_max);
   EXPECT_LT(replaced.late, sph.late + 2.0 * u_max);
-  // The ring's part is present, once, in the velocity near it. (Later the SPH forces, which see
-  // the superposed velocity, build up an opposing SPH part: near the ring |v| falls back to the
-  // ring-free level over the second half; printed above, not asserted.)
+  // The ring's part is present, once, in the velocity near it. (Later the SPH forces build up an
+  // opposing SPH part: the mean v_z at the ring's centre, printed above, falls from u' to about
+  // -0.3 u' within 0.4 s (issue 17, item 1, open). Measured 2026-12-17: the same with viscosity
+  // acting on v - u' only, in a closed box without gravity (slower, 0.6 s), with a core of
+  // 0.08 m instead of 0.025 m, and at ten times the circulation (same time scale, so no yield
+  // of the particle arrangement); the mean density at the centre rises by 2e-4 meanwhile: the
+  // weakly compressible pressure removes the part of u' that the particles' discrete divergence
+  // sees.)
   EXPECT_GT(replaced.early, 0.5 * u_max);
   EXPECT_LT(replaced.early, sph.early + 2.0 * u_max);
   EXPECT_GT(accumulated.all, 10.0 * replaced.all);

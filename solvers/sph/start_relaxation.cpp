@@ -1,0 +1,108 @@
+#include "sph/start_relaxation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/simulation_state.h"
+#include "sph/akinci_boundary.h"
+#include "sph/boundary_pressure.h"
+#include "sph/energy_budget.h"
+#include "sph/neighbour_update.h"
+#include "sph/pressure_viscosity_forces.h"
+#include "sph/summation_density.h"
+#include "sph/tait_equation_of_state.h"
+#include "sph/time_step_control.h"
+
+namespace wake {
+namespace {
+
+// Bitzek et al. 2006, "Structural relaxation made simple", PRL 97, 170201: the published
+// defaults. FIRE's own time-step growth is not used: the SPH step's CFL and force bounds decide
+// dt, as in the run.
+constexpr double kAlphaStart = 0.1;  // initial mixing of the velocity towards the force
+constexpr double kAlphaShrink = 0.99;
+constexpr int kMinPositiveSteps = 5;  // downhill steps before the mixing shrinks
+
+double potentialEnergy(const SimulationState& s) {
+  const EnergyBudget e = energyBudget(s);
+  return e.gravitational + e.internal + e.wall_internal;
+}
+
+// The force stages of a WCSPH step, without obstacle motion or channel driving; then dt.
+void settlingForces(SimulationState& s) {
+  updateFluidNeighbours(s);
+  updateBoundaryNeighbours(s);
+  computeSummationDensity(s);
+  if (s.sph.boundary_pressure == BoundaryPressure::kGhost && s.boundary.size() > 0)
+    computeBoundaryPressure(s);
+  computeTaitPressure(s);
+  computePressureViscosityForces(s);
+  chooseTimeStep(s);
+}
+
+}  // namespace
+
+StartRelaxationReport relaxStart(SimulationState& state, double duration) {
+  StartRelaxationReport report;
+  if (!(duration > 0.0)) return report;
+  FluidParticles& f = state.fluid;
+  const auto n = static_cast<std::ptrdiff_t>(f.size());
+  // Initial velocities by id: the neighbour search re-sorts the arrays.
+  std::uint32_t max_id = 0;
+  for (std::uint32_t id : f.id) max_id = std::max(max_id, id);
+  std::vector<Vec3> initial(f.size() == 0 ? 0 : max_id + 1);
+  for (std::size_t i = 0; i < f.size(); ++i) initial[f.id[i]] = f.velocity[i];
+  std::fill(f.velocity.begin(), f.velocity.end(), Vec3{});
+  std::fill(f.induced_velocity.begin(), f.induced_velocity.end(), Vec3{});
+
+  const double t0 = state.time;
+  double first_potential = 0.0;
+  double mixing = kAlphaStart;
+  int downhill = 0;
+  while (state.time - t0 < duration) {
+    settlingForces(state);
+    if (report.steps == 0) first_potential = potentialEnergy(state);
+    ++report.steps;
+    const double dt = state.dt;
+    // Symplectic Euler's velocity update, then FIRE: P = sum m a.v decides whether the liquid
+    // still moves downhill; if so the velocity is turned towards the force, else it is zeroed.
+    double power = 0.0, vv = 0.0, aa = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : power, vv, aa)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      f.velocity[i] += f.acceleration[i] * dt;
+      power += f.mass[i] * dot(f.acceleration[i], f.velocity[i]);
+      vv += squaredNorm(f.velocity[i]);
+      aa += squaredNorm(f.acceleration[i]);
+    }
+    if (power <= 0.0) {
+      std::fill(f.velocity.begin(), f.velocity.end(), Vec3{});
+      mixing = kAlphaStart;
+      downhill = 0;
+      ++report.quenches;
+    } else {
+      const double scale = aa > 0.0 ? mixing * std::sqrt(vv / aa) : 0.0;
+      const double keep = 1.0 - mixing;
+#pragma omp parallel for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i)
+        f.velocity[i] = f.velocity[i] * keep + f.acceleration[i] * scale;
+      if (++downhill > kMinPositiveSteps) mixing *= kAlphaShrink;
+    }
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) f.position[i] += f.velocity[i] * dt;
+    state.time += dt;
+    state.step += 1;
+  }
+  report.released_energy = first_potential - potentialEnergy(state);
+  report.final_max_speed = state.stats.max_speed;
+
+  for (std::size_t i = 0; i < f.size(); ++i) f.velocity[i] = initial[f.id[i]];
+  std::fill(f.acceleration.begin(), f.acceleration.end(), Vec3{});
+  state.time = t0;
+  state.step = 0;
+  state.dt = 0.0;
+  state.stats = StepStatistics{};
+  return report;
+}
+
+}  // namespace wake
