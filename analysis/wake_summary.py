@@ -6,7 +6,10 @@ inside that frame's wake formation region Cv (the runner writes it for every var
 - ring coherence |sum omega . e_theta| / sum |omega| about the wake axis (through the centre of
   Cv's cross-section at the liquid's mid-depth, along v0), over r <= half Cv's width;
 - wake elements alive (filaments or vortex particles, from the step table);
-- free-surface particles in Cv and their mean and 95th-percentile |kappa| (analysis/surface_metrics.py).
+- free-surface particles in Cv and their mean and 95th-percentile |kappa| (analysis/surface_metrics.py);
+- and, in OUT_near_wake.md/.csv/.tex/.png, the near-wake probes of analysis/near_wake.py: Reynolds
+  and Strouhal numbers beside the experimental band, v'_rms/U and u'_rms/U on the centreline,
+  the mean velocity deficit and the free surface's elevation rms and peak frequency.
 
 The table averages the frames of the second half of each run (the first half is the wake
 forming); the figure shows every frame.
@@ -30,6 +33,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from figures import save_figure  # noqa: E402
+from near_wake import near_wake_report  # noqa: E402
 from surface_metrics import frame_region, surface_stats  # noqa: E402
 from table_writer import write_tables  # noqa: E402
 from wake_metrics import frame_metrics, in_box  # noqa: E402
@@ -122,7 +126,8 @@ def summarise(results, scene, out) -> str:
     axes.flat[-1].axis("off")
     fig.suptitle(f"wake metrics in Cv - {scene}")
     save_figure(fig, out.with_suffix(".png"))
-    return md
+    near = near_wake_report(runs, out.with_name(out.name + "_near_wake"))
+    return md + ("\nNear wake (analysis/near_wake.py):\n\n" + near if near else "")
 
 
 def main(argv=None):

@@ -67,3 +67,23 @@ def test_missing_runs_fail_with_a_clear_message(tmp_path):
         assert "no cylinder_static_quick_<variant>.h5" in str(e)
     else:
         raise AssertionError("expected SystemExit")
+
+
+def test_near_wake_table_is_written_per_variant(tmp_path):
+    """The summary also writes the near-wake probes (analysis/near_wake.py) for every variant;
+    its v'_rms/U at x/D = 2 is the probe statistic computed directly."""
+    import near_wake
+
+    results = _results(tmp_path, frames=6)
+    out = tmp_path / "summary"
+    md = ws.summarise(results, "cylinder_static_quick", out)
+    assert "Near wake" in md
+    table = (tmp_path / "summary_near_wake.csv").read_text().splitlines()
+    assert [r.split(",")[0] for r in table[1:]] == list(VARIANTS)
+    nw = near_wake.collect(results / "cylinder_static_quick_filament.h5")
+    direct = near_wake.summary(nw)["v_rms_2"]
+    row = next(r for r in table if r.startswith("filament,")).split(",")
+    assert float(row[5]) == float(f"{direct:.3f}")
+    assert direct > 0.0  # the synthetic swirl moves v at x/D = 2
+    img = mpimg.imread(tmp_path / "summary_near_wake.png")
+    assert img.std() > 0.01
