@@ -285,19 +285,22 @@ def surface_stats(nw: NearWake) -> dict:
 
 
 def summary(nw: NearWake) -> dict:
-    """The headline numbers of a run: Re, St (wake and experimental band), centreline v'_rms/U
-    and u'_rms/U at x/D = 2 and 5, deficit at x/D = 2, surface elevation rms, periods recorded."""
+    """The headline numbers of a run: Re, St (wake and experimental band; NaN when the record
+    holds fewer than two periods at St = 0.2), centreline v'_rms/U and u'_rms/U at x/D = 2 and 5,
+    deficit at x/D = 2, surface elevation rms, periods recorded."""
     rows = probe_stats(nw)
     at = {(r["x_over_d"], r["y_over_d"]): r for r in rows}
     band = experimental_strouhal(nw.reynolds)
     t = nw.probes[0].time
-    st = wake_strouhal(nw)
     record = float(t[-1] - t[0]) if len(t) > 1 else 0.0
+    periods = record * 0.2 * nw.body.speed / nw.body.width
+    # Fewer than two periods of a St = 0.2 shedding: no spectral peak there means anything.
+    st = wake_strouhal(nw) if periods >= 2.0 else math.nan
     out = {
         "reynolds": nw.reynolds, "width": nw.body.width, "speed": nw.body.speed,
         "strouhal": st,
         "strouhal_band": band,
-        "periods_recorded": record * 0.2 * nw.body.speed / nw.body.width,
+        "periods_recorded": periods,
         "v_rms_2": at[(2.0, 0.0)]["v_rms"], "v_rms_5": at[(5.0, 0.0)]["v_rms"],
         "u_rms_2": at[(2.0, 0.0)]["u_rms"], "u_rms_5": at[(5.0, 0.0)]["u_rms"],
         "deficit_2": at[(2.0, 0.0)]["deficit"],

@@ -109,6 +109,13 @@ def test_wake_strouhal_and_surface(channel_wake):
     assert s["elevation_peak_hz"] == pytest.approx(F_SURFACE, abs=0.02)
 
 
+def test_strouhal_needs_two_recorded_periods(tmp_path):
+    short = near_wake.collect(write_wake(tmp_path / "short.h5", seconds=5.0), skip=0.0)
+    s = near_wake.summary(short)
+    assert s["periods_recorded"] == pytest.approx(1.5)
+    assert math.isnan(s["strouhal"])
+
+
 def test_towed_body_gives_the_same_statistics_in_its_frame(tmp_path):
     nw = near_wake.collect(write_wake(tmp_path / "towed.h5", moving=True), skip=0.0)
     s = near_wake.summary(nw)

@@ -5,10 +5,12 @@ speed every half second and the energy budget at the end (README "Still water at
     /usr/bin/python3 experiments/matrix/run_low_viscosity.py cylinder_static_quick --alpha 0.02
     /usr/bin/python3 experiments/matrix/run_low_viscosity.py cylinder_static_quick --alpha 0.02 --fine
     /usr/bin/python3 experiments/matrix/run_low_viscosity.py hydrostatic_quick --alpha 0.01 --time 3
+    /usr/bin/python3 experiments/matrix/run_low_viscosity.py hydrostatic_quick --alpha 0 --relaxation 1 --time 10
 
 --alpha sets fluid.viscosity_alpha and fluid.boundary_viscosity_alpha; --fine halves the liquid
 and obstacle spacing, the support radius and time.max_dt (8x the liquid particles);
---boundary-pressure picks fluid.boundary_pressure (ghost, mirrored, akinci).
+--boundary-pressure picks fluid.boundary_pressure (ghost, mirrored, akinci); --relaxation S sets
+time.relaxation_time (S seconds of settling the start lattice before t = 0).
 The module is taken from $WAKE_PYTHON_DIR, else <repo>/build/python.
 """
 from __future__ import annotations
@@ -26,8 +28,11 @@ ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "experiments" / "scenes"
 
 
-def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str | None) -> dict:
+def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str | None,
+                   relaxation: float = 0.0) -> dict:
     doc = copy.deepcopy(json.loads((SCENES / f"{name}.json").read_text()))
+    if relaxation > 0:
+        doc["time"]["relaxation_time"] = relaxation
     doc["fluid"]["viscosity_alpha"] = alpha
     doc["fluid"]["boundary_viscosity_alpha"] = alpha
     if boundary_pressure:
@@ -69,9 +74,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--fine", action="store_true")
     ap.add_argument("--boundary-pressure", choices=("ghost", "mirrored", "akinci"))
     ap.add_argument("--time", type=float, help="end time, s (default: the scene's time.end_time)")
+    ap.add_argument("--relaxation", type=float, default=0.0,
+                    help="time.relaxation_time, s: settle the start lattice first (sph/start_relaxation.h)")
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args(argv)
-    doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure)
+    doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure, a.relaxation)
     end = a.time if a.time else doc["time"]["end_time"]
     r = run(doc, end, a.threads)
     print(f"{a.scene} alpha {a.alpha}{' fine' if a.fine else ''}: {r['status']}; "

@@ -163,14 +163,15 @@ TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
   ASSERT_GT(u_max, 1e-2);  // the ring acts on the liquid
   EXPECT_LT(replaced.all, sph.all + 2.0 * u_max);
   EXPECT_LT(replaced.late, sph.late + 2.0 * u_max);
-  // The ring's part is present, once, in the velocity near it. (Later the SPH forces build up an
-  // opposing SPH part: the mean v_z at the ring's centre, printed above, falls from u' to about
-  // -0.3 u' within 0.4 s (issue 17, item 1, open). Measured 2026-12-17: the same with viscosity
-  // acting on v - u' only, in a closed box without gravity (slower, 0.6 s), with a core of
-  // 0.08 m instead of 0.025 m, and at ten times the circulation (same time scale, so no yield
-  // of the particle arrangement); the mean density at the centre rises by 2e-4 meanwhile: the
-  // weakly compressible pressure removes the part of u' that the particles' discrete divergence
-  // sees.)
+  // The ring's part is present, once, in the velocity near it. Later the SPH part opposes it:
+  // the mean v_z at the ring's centre, printed above, falls from u' to about -0.3 u' within
+  // 0.4 s (issue 17, item 1, open; this mean includes the tank's own settling flow). Measured
+  // 2026-12-17 in a closed box without gravity at alpha 0, where the tank itself stays still:
+  // the superposed ring and the same ring given once as initial velocity evolve alike (R = 3.2
+  // spacings, core 1 spacing: both lose the centre flow within 0.55 s; R = 8 spacings, core 2:
+  // both keep 0.74 of it after 1,000 steps). The SPH treats u' as resolved flow, so a u' below
+  // the resolution cannot outlive what the SPH does to resolved flow of that size; acting with
+  // viscosity on v - u' only changed nothing measurable at alpha 0.02.
   EXPECT_GT(replaced.early, 0.5 * u_max);
   EXPECT_LT(replaced.early, sph.early + 2.0 * u_max);
   EXPECT_GT(accumulated.all, 10.0 * replaced.all);

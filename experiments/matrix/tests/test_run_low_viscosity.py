@@ -28,6 +28,9 @@ def test_fine_halves_every_length_and_alpha_is_set_on_both_terms():
         assert fine["discretisation"][key] == quick["discretisation"][key] / 2
     assert fine["obstacles"][0]["spacing"] == quick["obstacles"][0]["spacing"] / 2
     assert fine["time"]["max_dt"] == quick["time"]["max_dt"] / 2
+    assert "relaxation_time" not in quick["time"]
+    relaxed = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None, relaxation=0.5)
+    assert relaxed["time"]["relaxation_time"] == 0.5
 
 
 @needs_module
