@@ -253,6 +253,11 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
                        static_cast<std::uint64_t>(state.fluid.size()));
   writeScalarAttribute(root, "boundary_count", H5::PredType::NATIVE_UINT64,
                        static_cast<std::uint64_t>(state.boundary.size()));
+  // What settling the start lattice did (time.relaxation_time; 0 steps when off).
+  writeScalarAttribute(root, "relaxation_steps", H5::PredType::NATIVE_INT64,
+                       static_cast<std::int64_t>(sim.relaxation().steps));
+  writeScalarAttribute(root, "relaxation_released_energy", H5::PredType::NATIVE_DOUBLE,
+                       sim.relaxation().released_energy);
   writeStringAttribute(root, "status", "running");
   writeStringAttribute(root, "message", "");
 

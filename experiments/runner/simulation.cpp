@@ -8,13 +8,13 @@
 namespace wake {
 
 Simulation::Simulation(SceneConfig scene, const std::string& variant,
-                       const VariantRegistry& registry, int threads)
+                       const VariantRegistry& registry, int threads, bool settle_start)
     : scene_(std::move(scene)), variant_(variant) {
   const VariantInfo& info = registry.find(variant);
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
   state_ = buildInitialState(scene_, &obstacles_);
-  relaxation_ = relaxStart(*state_, scene_.relaxation_time);
+  if (settle_start) relaxation_ = relaxStart(*state_, scene_.relaxation_time);
   pipeline_ = info.make(*state_);
 }
 

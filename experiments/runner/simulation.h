@@ -18,9 +18,10 @@ class Simulation {
  public:
   // Builds the initial state from `scene` and the pipeline of `variant` (throws
   // std::invalid_argument for an unknown variant). threads > 0 sets OpenMP's thread count for
-  // the process; 0 leaves it as it is.
+  // the process; 0 leaves it as it is. settle_start: run the scene's time.relaxation_time
+  // (false when a checkpoint will overwrite the state anyway).
   Simulation(SceneConfig scene, const std::string& variant, const VariantRegistry& registry,
-             int threads = 0);
+             int threads = 0, bool settle_start = true);
 
   // Runs the pipeline once. Throws SimulationFault or TimeStepViolation on a detected fault;
   // the state then holds the faulty step's values.

@@ -177,8 +177,9 @@ int main(int argc, char** argv) {
       } catch (const nlohmann::json::parse_error& e) {
         throw wake::CheckpointError(opt.resume + ": damaged scene document: " + e.what());
       }
+      // The checkpoint holds the settled (and later) state: no second settling.
       sim.emplace(wake::parseScene(doc, resumed->scene_origin), resumed->variant, registry,
-                  opt.threads > 0 ? opt.threads : resumed->threads);
+                  opt.threads > 0 ? opt.threads : resumed->threads, /*settle_start=*/false);
       try {
         wake::restoreCheckpoint(*resumed, sim->state());
       } catch (const wake::CheckpointError& e) {

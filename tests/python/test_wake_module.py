@@ -343,3 +343,17 @@ def test_relaxation_report_says_what_the_settling_did():
     assert r["released_energy"] > 0.0
     assert sim.time == 0.0 and sim.step_count == 0
     assert (sim.velocities == 0.0).all()
+
+
+def test_output_records_the_settling(tmp_path):
+    """The HDF5 root attributes say what time.relaxation_time did (0 steps without it)."""
+    doc = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    for settle in (0.0, 0.05):
+        doc["time"]["relaxation_time"] = settle
+        sim = wake.Simulation(doc, threads=1)
+        path = tmp_path / f"settle_{settle}.h5"
+        sim.write(str(path), steps=2)
+        with h5py.File(path, "r") as f:
+            assert f.attrs["relaxation_steps"] == sim.relaxation["steps"]
+            assert f.attrs["relaxation_released_energy"] == sim.relaxation["released_energy"]
+            assert (f.attrs["relaxation_steps"] > 20) == (settle > 0)

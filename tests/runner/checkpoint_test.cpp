@@ -227,6 +227,32 @@ TEST_P(CheckpointOfScene, ResumesBitIdentically) {
 INSTANTIATE_TEST_SUITE_P(Scenes, CheckpointOfScene,
                          ::testing::Values("cylinder_static_quick", "cylinder_moving_quick"));
 
+// A settled start (time.relaxation_time): the checkpoint holds the settled state, so the
+// resumed simulation is built without settling again (as wake-run --resume does) and still
+// continues bit-identically.
+TEST(Checkpoint, SettledStartResumesWithoutSettlingAgain) {
+  std::ifstream in(test::scenePath("hydrostatic_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["time"]["relaxation_time"] = 0.02;
+  const SceneConfig scene = parseScene(doc, "<settled tank>");
+  Simulation full(scene, "wcsph", makeDefaultRegistry(), 2);
+  ASSERT_GT(full.relaxation().steps, 0);
+  for (int k = 0; k < 30; ++k) full.step();
+  const std::string path = tempPath("wake_checkpoint_settled.ckpt");
+  {
+    Simulation part(scene, "wcsph", makeDefaultRegistry(), 2);
+    for (int k = 0; k < 10; ++k) part.step();
+    writeCheckpoint(path, makeCheckpoint(part, 1.0, 1.0));
+  }
+  const Checkpoint c = readCheckpoint(path);
+  Simulation resumed(parseScene(nlohmann::json::parse(c.scene_document), c.scene_origin), c.variant,
+                     makeDefaultRegistry(), 2, /*settle_start=*/false);
+  EXPECT_EQ(resumed.relaxation().steps, 0);
+  restoreCheckpoint(c, resumed.state());
+  for (int k = 0; k < 20; ++k) resumed.step();
+  expectSameState(full.state(), resumed.state());
+}
+
 TEST(Checkpoint, AppendingToAnotherRunsFileIsRefused) {
   const std::string path = tempPath("wake_resume_foreign.h5");
   {
