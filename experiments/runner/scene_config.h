@@ -84,7 +84,7 @@ struct SceneConfig {
 
   double end_time = 1.0;          // s, default run length
   double output_interval = 0.02;  // s of simulated time between frames
-  // s of kinetically damped settling of the start lattice before t = 0 (sph/start_relaxation.h);
+  // s of settling the start lattice under FIRE before t = 0 (sph/start_relaxation.h);
   // 0: the run starts from the lattice as built.
   double relaxation_time = 0.0;
 

@@ -4,6 +4,7 @@
 
 #include "runner/scene_builder.h"
 #include "sph/start_relaxation.h"
+#include "variants/wcsph_stages.h"
 
 namespace wake {
 
@@ -14,7 +15,11 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
   state_ = buildInitialState(scene_, &obstacles_);
-  if (settle_start) relaxation_ = relaxStart(*state_, scene_.relaxation_time);
+  if (settle_start && scene_.relaxation_time > 0.0) {
+    Pipeline forces;
+    appendSphDensityAndForceStages(forces, *state_);
+    relaxation_ = relaxStart(*state_, forces, scene_.relaxation_time);
+  }
   pipeline_ = info.make(*state_);
 }
 

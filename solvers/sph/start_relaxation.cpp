@@ -4,14 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "core/pipeline.h"
 #include "core/simulation_state.h"
-#include "sph/akinci_boundary.h"
-#include "sph/boundary_pressure.h"
 #include "sph/energy_budget.h"
-#include "sph/neighbour_update.h"
-#include "sph/pressure_viscosity_forces.h"
-#include "sph/summation_density.h"
-#include "sph/tait_equation_of_state.h"
 #include "sph/time_step_control.h"
 
 namespace wake {
@@ -29,21 +24,9 @@ double potentialEnergy(const SimulationState& s) {
   return e.gravitational + e.internal + e.wall_internal;
 }
 
-// The force stages of a WCSPH step, without obstacle motion or channel driving; then dt.
-void settlingForces(SimulationState& s) {
-  updateFluidNeighbours(s);
-  updateBoundaryNeighbours(s);
-  computeSummationDensity(s);
-  if (s.sph.boundary_pressure == BoundaryPressure::kGhost && s.boundary.size() > 0)
-    computeBoundaryPressure(s);
-  computeTaitPressure(s);
-  computePressureViscosityForces(s);
-  chooseTimeStep(s);
-}
-
 }  // namespace
 
-StartRelaxationReport relaxStart(SimulationState& state, double duration) {
+StartRelaxationReport relaxStart(SimulationState& state, const Pipeline& forces, double duration) {
   StartRelaxationReport report;
   if (!(duration > 0.0)) return report;
   FluidParticles& f = state.fluid;
@@ -60,8 +43,10 @@ StartRelaxationReport relaxStart(SimulationState& state, double duration) {
   double first_potential = 0.0;
   double mixing = kAlphaStart;
   int downhill = 0;
+  StepTimes times;
   while (state.time - t0 < duration) {
-    settlingForces(state);
+    forces.run(state, times);
+    chooseTimeStep(state);
     if (report.steps == 0) first_potential = potentialEnergy(state);
     ++report.steps;
     const double dt = state.dt;

@@ -19,6 +19,7 @@
 
 namespace wake {
 struct SimulationState;
+class Pipeline;
 
 struct StartRelaxationReport {
   std::int64_t steps = 0;        // SPH steps taken
@@ -27,9 +28,12 @@ struct StartRelaxationReport {
   double final_max_speed = 0.0;  // m/s, before the last reset
 };
 
-// Runs the SPH force and integration stages for `duration` seconds of settling (adaptive or
-// fixed dt as the scene sets) under FIRE, then restores each particle's initial
-// velocity (by id), time = 0 and step = 0. duration <= 0 does nothing.
-StartRelaxationReport relaxStart(SimulationState& state, double duration);
+// Runs `forces` (the variant's density and force stages without obstacle motion or channel
+// driving: variants/wcsph_stages.h, appendSphDensityAndForceStages), the time-step control and
+// FIRE's integration for `duration` seconds of settling (adaptive or fixed dt as the scene sets),
+// then restores each particle's initial velocity (by id), time = 0 and step = 0. duration <= 0
+// does nothing. released_energy compares the first and the last force evaluation's densities
+// with the positions of the time (the last positions are one step past their densities).
+StartRelaxationReport relaxStart(SimulationState& state, const Pipeline& forces, double duration);
 
 }  // namespace wake

@@ -18,6 +18,10 @@ namespace wake {
 void appendSphForceStages(Pipeline& p, const SimulationState& state) {
   if (!state.moving_bodies.empty())
     p.append({"obstacle motion", TimingColumn::kCollisionDetection, moveObstacles});
+  appendSphDensityAndForceStages(p, state);
+}
+
+void appendSphDensityAndForceStages(Pipeline& p, const SimulationState& state) {
   p.append({"neighbour search", TimingColumn::kSphSolver, updateFluidNeighbours});
   p.append(
       {"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
