@@ -35,7 +35,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from wake_results import read_run  # noqa: E402
+from wake_results import flow_direction, read_run  # noqa: E402
 
 PROBE_X_OVER_D = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 7.0, 10.0)
 PROBE_Y_OVER_D = (0.0, 0.5)
@@ -89,28 +89,21 @@ def experimental_strouhal(reynolds: float):
     return (0.19, 0.21)
 
 
-def _unit(v) -> np.ndarray:
-    v = np.asarray(v, float)
-    return v / np.linalg.norm(v)
-
-
-def body_of(run, frame0: dict) -> Body:
+def body_of(run, frame0: dict, boundary_positions: np.ndarray, body_ids: np.ndarray) -> Body:
     """The first obstacle's centre and width from its boundary particles (body id 1), the flow
-    from the scene (a channel flows along +x; otherwise flow_velocity, v0 relative to bodies)."""
+    from the scene (wake_results.flow_direction; U from the channel or flow_velocity)."""
     p = run.parameters
-    with h5py.File(run.path, "r") as f:
-        bpos, bid = f["boundary/positions"][()], f["boundary/body"][()]
+    flow = flow_direction(p)
     if "channel" in p:
-        flow, speed = np.array([1.0, 0.0, 0.0]), float(p["channel"]["speed"])
+        speed = float(p["channel"]["speed"])
         depth = 0.5 * float(p["channel"]["depth"])
     else:
-        v0 = np.asarray(p.get("flow_velocity", [1.0, 0.0, 0.0]), float)
-        flow, speed = _unit(v0), float(np.linalg.norm(v0))
+        speed = float(np.linalg.norm(p.get("flow_velocity", [1.0, 0.0, 0.0])))
         blocks = p.get("liquid_blocks")
         top = (max(float(b["max"][2]) for b in blocks) if blocks
                else float(np.percentile(frame0["positions"][:, 2], 99)))
         depth = 0.5 * top
-    pts = bpos[bid == 1]
+    pts = boundary_positions[body_ids == 1]
     if len(pts) == 0:
         raise SystemExit(f"near_wake: {run.path} has no obstacle (boundary body 1)")
     lateral = np.cross([0.0, 0.0, 1.0], flow)
@@ -136,11 +129,10 @@ def collect(path, skip: float = 0.3) -> NearWake:
     run = read_run(path)
     if not run.frame_names:
         raise SystemExit(f"near_wake: {path} has no frames")
-    first = run.frame(0)
-    body = body_of(run, first)
     with h5py.File(run.path, "r") as f:
         times = np.array([float(f["frames"][n].attrs["time"]) for n in run.frame_names])
-        body_ids = f["boundary/body"][()]
+        boundary_positions, body_ids = f["boundary/positions"][()], f["boundary/body"][()]
+    body = body_of(run, run.frame(0), boundary_positions, body_ids)
     t_end = times.max()
     keep = [i for i, t in enumerate(times) if t >= skip * t_end]
     spacing = float(run.parameters["discretisation"]["spacing"])
@@ -205,6 +197,27 @@ def spectrum(t: np.ndarray, y: np.ndarray):
     return f, p
 
 
+def summed_spectrum(t: np.ndarray, series) -> tuple:
+    """(frequencies, power summed over `series`) for series sampled at t; series with fewer than
+    four finite samples are left out; (None, None) if none is left."""
+    f, total = None, None
+    for y in series:
+        fy, p = spectrum(t, y)
+        if len(fy) == 0:
+            continue
+        f, total = fy, p if total is None else total + p
+    return f, total
+
+
+def centreline_spectrum(nw: NearWake) -> tuple:
+    """The v' spectrum summed over the centreline probes at 2 <= x/D <= 5 (where v' is largest
+    in a shedding wake): (frequencies Hz, power), or (None, None)."""
+    sel = [pr for pr in nw.probes if pr.y_over_d == 0.0 and 2.0 <= pr.x_over_d <= 5.0]
+    if not sel:
+        return None, None
+    return summed_spectrum(sel[0].time, (pr.velocity[:, 1] for pr in sel))
+
+
 def spectral_peak(f: np.ndarray, p: np.ndarray, lowest: float) -> float:
     """Frequency of the largest power at f >= lowest, refined by a parabola through the log power
     of the peak bin and its neighbours (exact for a Gaussian peak; for a Hann-windowed sine the
@@ -249,20 +262,11 @@ def probe_stats(nw: NearWake) -> list[dict]:
 
 
 def wake_strouhal(nw: NearWake) -> float:
-    """The shedding Strouhal number: the spectral peak of v' summed over the centreline probes
-    at 2 <= x/D <= 5 (where v' is largest in a shedding wake)."""
-    sel = [pr for pr in nw.probes if pr.y_over_d == 0.0 and 2.0 <= pr.x_over_d <= 5.0]
-    if not sel:
-        return math.nan
-    t = sel[0].time
-    total = None
-    for pr in sel:
-        f, p = spectrum(t, pr.velocity[:, 1])
-        if len(f) == 0:
-            continue
-        total = p if total is None else total + p
+    """The shedding Strouhal number: the peak of centreline_spectrum."""
+    f, total = centreline_spectrum(nw)
     if total is None:
         return math.nan
+    t = nw.probes[0].time
     return spectral_peak(f, total, 2.0 / (t[-1] - t[0])) * nw.body.width / nw.body.speed
 
 
@@ -273,11 +277,7 @@ def surface_stats(nw: NearWake) -> dict:
     if e is None or not np.isfinite(e).any():
         return {"elevation_rms": math.nan, "elevation_rms_over_d": math.nan, "elevation_peak_hz": math.nan}
     rms = float(np.sqrt(np.nanmean(e**2)))
-    cols = [c for c in range(e.shape[1]) if np.isfinite(e[:, c]).sum() >= 4]
-    power, f = None, None
-    for c in cols:
-        f, p = spectrum(nw.surface_time, e[:, c])
-        power = p if power is None else power + p
+    f, power = summed_spectrum(nw.surface_time, e.T)
     peak = math.nan
     if power is not None and len(f) > 2:
         peak = spectral_peak(f, power, 2.0 / (nw.surface_time[-1] - nw.surface_time[0]))
@@ -352,12 +352,7 @@ def near_wake_report(runs: dict, out: Path, skip: float = 0.3) -> str:
         U, D = nw.body.speed, nw.body.width
         pr = next(p for p in nw.probes if p.x_over_d == 2.0 and p.y_over_d == 0.0)
         a0.plot(pr.time, pr.velocity[:, 1] / U, label=variant)
-        total = None
-        for p in nw.probes:
-            if p.y_over_d == 0.0 and 2.0 <= p.x_over_d <= 5.0:
-                f, pw = spectrum(p.time, p.velocity[:, 1])
-                if len(f):
-                    total = pw if total is None else total + pw
+        f, total = centreline_spectrum(nw)
         if total is not None:
             a1.semilogy(f * D / U, total / U**2, label=variant)
     a0.set_xlabel("t (s)")

@@ -61,6 +61,15 @@ def _read_group(g) -> dict:
     return out
 
 
+def flow_direction(parameters: dict) -> np.ndarray:
+    """Unit vector of the flow past the obstacles: +x in a channel, else the scene's
+    flow_velocity (v0 of the liquid relative to the obstacles, Eq. 4)."""
+    if "channel" in parameters:
+        return np.array([1.0, 0.0, 0.0])
+    v = np.asarray(parameters.get("flow_velocity", [1.0, 0.0, 0.0]), float)
+    return v / np.linalg.norm(v)
+
+
 def read_run(path) -> Run:
     path = Path(path)
     with h5py.File(path, "r") as f:

@@ -37,20 +37,13 @@ from near_wake import near_wake_report  # noqa: E402
 from surface_metrics import frame_region, surface_stats  # noqa: E402
 from table_writer import write_tables  # noqa: E402
 from wake_metrics import frame_metrics, in_box  # noqa: E402
-from wake_results import read_run  # noqa: E402
+from wake_results import flow_direction, read_run  # noqa: E402
 
 VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st")
 METRICS = ("enstrophy", "mean_abs_vorticity", "ring_coherence", "elements_alive",
            "surface_count", "mean_abs_curvature", "p95_abs_curvature")
 HEADERS = ("variant", "frames", "enstrophy m^3/s^2", "mean abs omega 1/s", "ring coherence",
            "elements alive", "surface particles", "mean abs kappa 1/m", "p95 abs kappa 1/m")
-
-
-def flow_direction(parameters: dict) -> np.ndarray:
-    if "channel" in parameters:
-        return np.array([1.0, 0.0, 0.0])
-    v = np.asarray(parameters.get("flow_velocity", [1.0, 0.0, 0.0]), float)
-    return v / np.linalg.norm(v)
 
 
 def run_series(path) -> list[dict]:
