@@ -10,6 +10,7 @@
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"
 #include "sph/tait_equation_of_state.h"
+#include "wake/alternating_shedding.h"
 
 namespace wake {
 
@@ -225,7 +226,6 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   state->fault_limits = scene.fault_limits;
   state->surface_tension = scene.surface_tension;
   state->wake = scene.wake;
-  state->next_emission_time = 1.0 / scene.wake.emission_frequency;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (int a = 0; a < 3; ++a) {
@@ -237,6 +237,8 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
   removeLiquidAtObstacles(scene, *geometry, state->boundary, state->fluid);
+  resolveSheddingParameters(state->wake, state->boundary);
+  state->next_emission_time = 1.0 / state->wake.emission_frequency;
   if (scene.channel) state->channel = makeChannel(scene, state->fluid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);

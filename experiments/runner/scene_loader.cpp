@@ -73,12 +73,30 @@ void readSurfaceTension(JsonReader r, SurfaceTensionParameters& p) {
 void readWake(JsonReader r, SceneConfig& s) {
   WakeParameters& w = s.wake;
   const double h = s.sph.support_radius;
+  const bool shedding = r.choice("emission", "sections", {"sections", "shedding"}) == "shedding";
+  w.emission = shedding ? WakeParameters::Emission::kShedding : WakeParameters::Emission::kSections;
   w.critical_reynolds = r.number("critical_reynolds", w.critical_reynolds, Range::nonNegative());
-  w.emission_frequency =
-      r.number("emission_frequency", w.emission_frequency, {0.0, 1.0e6, true, false});
+  // The shedding mode derives f from St and the body (2 St |v0| / D, at build time: D is
+  // measured on the sampled obstacle), and its Cv margin and taper from D; -1 marks "derived".
+  if (shedding && r.has("emission_frequency"))
+    r.fail("emission_frequency",
+           "is derived in the shedding mode (2 St |v0| / D); set wake.strouhal instead");
+  if (shedding) {
+    w.strouhal = r.number("strouhal", w.strouhal, {0.0, 1.0, true, false});
+    w.shed_core_ratio = r.number("shed_core_ratio", w.shed_core_ratio, {0.0, 1.0, true, false});
+  } else {
+    w.emission_frequency =
+        r.number("emission_frequency", w.emission_frequency, {0.0, 1.0e6, true, false});
+  }
   w.max_segment_length = r.number("max_segment_length", w.max_segment_length, Range::positive());
   w.region_length = r.number("region_length", w.region_length, Range::positive());
+  const bool derive_margin = shedding && !r.has("region_margin");
+  const bool derive_taper = shedding && !r.has("region_taper");
   w.region_margin = r.number("region_margin", h, Range::nonNegative());
+  w.region_taper = r.number("region_taper", 0.0, Range::nonNegative());
+  if (derive_margin) w.region_margin = -1.0;
+  if (derive_taper) w.region_taper = -1.0;
+  w.surface_images = r.boolean("surface_images", shedding);
   const double obstacle_spacing = s.obstacles.empty() ? s.sph.spacing : s.obstacles[0].spacing;
   w.section_half_width = r.number("section_half_width", 0.5 * obstacle_spacing, Range::positive());
   w.core_radius = r.number("core_radius", 0.5 * h, Range::positive());

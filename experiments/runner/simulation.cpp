@@ -15,6 +15,14 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
   state_ = buildInitialState(scene_, &obstacles_);
+  // What the shedding mode derives from the sampled obstacle is recorded with the scene.
+  if (state_->wake.emission == WakeParameters::Emission::kShedding) {
+    nlohmann::json& w = scene_.resolved["wake"];
+    w["body_width"] = state_->wake.body_width;
+    w["emission_frequency"] = state_->wake.emission_frequency;
+    w["region_margin"] = state_->wake.region_margin;
+    w["region_taper"] = state_->wake.region_taper;
+  }
   if (settle_start && scene_.relaxation_time > 0.0) {
     Pipeline forces;
     appendSphDensityAndForceStages(forces, *state_);

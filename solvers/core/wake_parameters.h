@@ -11,6 +11,38 @@
 namespace wake {
 
 struct WakeParameters {
+  // How filaments are born (METHOD.md section 6; issue 17).
+  //  kSections: the paper's Fig. 3 literally: at every event k / f, one closed loop per alpha-slab
+  //    holding a separation point, sampled on the obstacle's section through it (two wall legs
+  //    and a bottom chord, born on both sides at once: a standing eddy pair).
+  //  kShedding: a Karman street. Events at k / f with f = 2 f_s, f_s = St |v0| / D (two per
+  //    shedding period), alternating between the two sides of each obstacle; each event sheds
+  //    one vertical vortex line per obstacle from the floor to the surface, one shed core radius
+  //    off the body's shoulder on that side (in the separated shear layer), with the whole
+  //    circulation the shear layer sheds in half a period, U_e^2 / (2 f). Lines are mirrored in
+  //    the floor and the free surface (no flow through either) and move with the SPH velocity
+  //    plus the induced velocity of all lines and their images (wake/alternating_shedding.h).
+  enum class Emission { kSections, kShedding };
+  Emission emission = Emission::kSections;
+  // St of the shedding mode; 0.2 is the circular cylinder's over 300 < Re < 2e5 (Roshko 1954).
+  double strouhal = 0.2;
+  // D, m: the first obstacle's width across v0 (horizontal), measured on its boundary particles
+  // at build time; 0 until then. Sets f_s and the shedding mode's derived lengths.
+  double body_width = 0.0;
+  // Shedding mode: core radius of a shed line, as a fraction of D (at least core_radius). A
+  // street's vortices are of order D / 4 across a few diameters behind the body; the SPH
+  // kernel's h / 2 would put a 0.8 U swirl within a tenth of D of the line.
+  double shed_core_ratio = 0.25;
+  // m: u' is multiplied by a C1 ramp (3 q^2 - 2 q^3, q = distance inside Cv's face / taper) near
+  // Cv's faces across the horizontal directions, so that u' fades out instead of being cut
+  // (a cut is a sheet of divergence that pressure removes). 0: cut (the paper). Shedding mode
+  // default: D, with region_margin 1.5 D, so u' is whole within D of the body's axis.
+  double region_taper = 0.0;
+  // Whether u' and the filaments' own motion include the mirror images of every filament in the
+  // floor and in the horizontal plane through its highest node (two reflections each side).
+  // On in the shedding mode, off in the sections mode (the paper has none).
+  bool surface_images = false;
+
   // Re0 of Eq. 4: a wetted obstacle particle with Re_i > Re0 is a separation point.
   double critical_reynolds = 2500.0;
   // f, emission events per second of simulated time (the paper's f = 5); events at k / f, k >= 1.

@@ -3,6 +3,7 @@
 add_library(wake_vortex STATIC
   biot_savart.cpp
   vortex_tree.cpp
+  filament_images.cpp
   vortex_ring.cpp
   self_induction.cpp
   separation_detection.cpp

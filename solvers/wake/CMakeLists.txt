@@ -6,6 +6,7 @@ add_library(wake_synthesis STATIC
   filament_sampling.cpp
   shed_circulation.cpp
   filament_emission.cpp
+  alternating_shedding.cpp
   liquid_velocity_sampling.cpp
   solid_constraint.cpp
   induced_velocity_superposition.cpp

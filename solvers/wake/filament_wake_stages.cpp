@@ -5,6 +5,8 @@
 
 #include "core/simulation_state.h"
 #include "vortex/biot_savart.h"
+#include "vortex/filament_images.h"
+#include "wake/alternating_shedding.h"
 #include "wake/filament_emission.h"
 #include "wake/grid_interpolated_field.h"
 #include "wake/induced_velocity_superposition.h"
@@ -24,6 +26,7 @@ struct FilamentWakeWork {
   std::vector<std::uint8_t> wet, remove;
   SummationWorkspace biot_savart;  // the tree's memory, reused every step
   SolidConstraint solids;          // keeps vertices out of walls and obstacles
+  FilamentSet imaged;              // the filaments and their mirror images (surface_images)
 };
 
 std::size_t removeFilamentsOutside(FilamentSet& filaments, const Domain& region) {
@@ -80,25 +83,42 @@ void countFilaments(SimulationState& s) {
   for (const Filament& f : s.filaments.filaments()) d.total_circulation += f.circulation;
 }
 
+// The filaments whose Biot-Savart sum is u' and the filaments' own motion: s.filaments, or
+// with surface_images the copy holding their mirror images in the floor and the surface. A tank
+// open at the bottom has no floor to mirror in.
+const FilamentSet& inducingFilaments(const SimulationState& s, FilamentWakeWork& work) {
+  if (!s.wake.surface_images || !std::isfinite(s.tank_interior.min.z)) return s.filaments;
+  addMirrorImages(s.filaments, s.tank_interior.min.z, work.imaged);
+  return work.imaged;
+}
+
+std::size_t emit(SimulationState& s, FilamentWakeWork& work) {
+  if (s.wake.emission == WakeParameters::Emission::kSections)
+    return emitFilaments(s, *work.separation, s.filaments, work.scratch);
+  // beginWakeStep has moved the next event on: this one is number k = t_next f - 1.
+  const long long event = std::llround(s.next_emission_time * s.wake.emission_frequency) - 1;
+  return emitShedFilaments(s, *work.separation, shedSide(event), s.filaments, work.scratch);
+}
+
 void synthesise(SimulationState& s, FilamentWakeWork& work) {
   const WakeParameters& w = s.wake;
   WakeDiagnostics& d = s.wake_diagnostics;
-  if (beginWakeStep(s, *work.separation, work.saved_induced))
-    d.elements_emitted = emitFilaments(s, *work.separation, s.filaments, work.scratch);
+  if (beginWakeStep(s, *work.separation, work.saved_induced)) d.elements_emitted = emit(s, work);
   if (reuseInducedVelocity(s, work.saved_induced)) {
     countFilaments(s);
     return;
   }
   InducedVelocityField field;
   if (s.filaments.filamentCount() > 0)
-    field = [&s, options = biotSavartOptions(w, work.biot_savart)](std::span<const Vec3> points,
-                                                                   std::span<Vec3> out) {
-      inducedVelocity(s.filaments, points, out, options);
+    field = [&inducing = inducingFilaments(s, work),
+             options = biotSavartOptions(w, work.biot_savart)](std::span<const Vec3> points,
+                                                               std::span<Vec3> out) {
+      inducedVelocity(inducing, points, out, options);
     };
   if (field && s.wake.evaluation_spacing > 0.0)
     field = gridInterpolated(std::move(field), s.wake.evaluation_spacing);
   const SuperpositionResult r =
-      addInducedVelocity(s.fluid, s.wake_region, field, work.superposition);
+      addInducedVelocity(s.fluid, s.wake_region, field, work.superposition, w.region_taper);
   d.liquid_in_region = r.liquid_in_region;
   d.max_induced_speed = r.max_induced_speed;
   countFilaments(s);
@@ -115,9 +135,14 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   work.wet.resize(nodes.size());
   sampleLiquidVelocity(nodes, s.fluid, s.fluid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
                        work.scratch, s.fluid.induced_velocity);
-  if (s.wake.self_induction) {
+  // The shedding mode's lines move with the full velocity: a street convects by the mutual
+  // induction of its rows, not with the liquid alone.
+  const bool induced =
+      s.wake.self_induction || s.wake.emission == WakeParameters::Emission::kShedding;
+  if (induced) {
     work.self_velocity.resize(nodes.size());
-    inducedVelocity(fs, nodes, work.self_velocity, biotSavartOptions(s.wake, work.biot_savart));
+    inducedVelocity(inducingFilaments(s, work), nodes, work.self_velocity,
+                    biotSavartOptions(s.wake, work.biot_savart));
   }
   // A vertex out of the liquid (above the local surface, below beta) has no SPH velocity; it
   // moves with the mean of its filament's wet vertices so the polygon stays together. A filament
@@ -139,7 +164,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
     mean = mean / static_cast<double>(wet);
     for (std::size_t k = fil.first_node; k < fil.first_node + fil.node_count; ++k) {
       Vec3 v = work.wet[k] ? work.node_velocity[k] : mean;
-      if (s.wake.self_induction) v += work.self_velocity[k];
+      if (induced) v += work.self_velocity[k];
       nodes[k] += v * s.dt;
     }
   }

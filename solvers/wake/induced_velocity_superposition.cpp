@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "wake/wake_region.h"
+
 namespace wake {
 
 void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode) {
@@ -11,7 +13,8 @@ void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition 
 }
 
 SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
-                                       const InducedVelocityField& field, SuperpositionWork& work) {
+                                       const InducedVelocityField& field, SuperpositionWork& work,
+                                       double taper) {
   work.slots.clear();
   work.points.clear();
   for (std::size_t i = 0; i < fluid.size(); ++i)
@@ -26,6 +29,7 @@ SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& regi
   field(work.points, work.induced);
   for (std::size_t q = 0; q < work.slots.size(); ++q) {
     const std::uint32_t i = work.slots[q];
+    if (taper > 0.0) work.induced[q] = work.induced[q] * taperWeight(region, work.points[q], taper);
     fluid.velocity[i] += work.induced[q];
     fluid.induced_velocity[i] = work.induced[q];
     result.max_induced_speed = std::max(result.max_induced_speed, norm(work.induced[q]));

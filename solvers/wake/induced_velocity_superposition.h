@@ -35,10 +35,12 @@ struct SuperpositionResult {
 // feedback); kAccumulate leaves v_i alone. Both zero fluid.induced_velocity.
 void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode);
 
-// Step 2: v_i += u'_i for the liquid inside `region`, u'_i = field(x_i) (none when `field` is
-// empty: no wake element alive, no Biot-Savart work); fluid.induced_velocity_i = u'_i.
+// Step 2: v_i += u'_i for the liquid inside `region`, u'_i = taperWeight(region, x_i, taper)
+// field(x_i) (none when `field` is empty: no wake element alive, no Biot-Savart work);
+// fluid.induced_velocity_i = u'_i. taper in m, 0 = cut at Cv's faces (wake_region.h).
 SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
-                                       const InducedVelocityField& field, SuperpositionWork& work);
+                                       const InducedVelocityField& field, SuperpositionWork& work,
+                                       double taper = 0.0);
 
 // Between evaluations (WakeParameters::evaluation_interval): v_i += saved_i and
 // induced_velocity_i = saved_i for the liquid inside `region` (saved: last step's u', one entry

@@ -27,4 +27,15 @@ Domain wakeRegion(const BoundaryParticles& boundary, const Vec3& flow_velocity,
   return box;
 }
 
+double taperWeight(const Domain& region, const Vec3& x, double taper) {
+  if (!(taper > 0.0)) return 1.0;
+  double weight = 1.0;
+  for (int a = 0; a < 2; ++a) {
+    const double q = std::min(x[a] - region.min[a], region.max[a] - x[a]) / taper;
+    if (q <= 0.0) return 0.0;
+    if (q < 1.0) weight *= q * q * (3.0 - 2.0 * q);
+  }
+  return weight;
+}
+
 }  // namespace wake

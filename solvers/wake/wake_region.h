@@ -23,4 +23,11 @@ inline bool isEmpty(const Domain& box) {
   return box.min.x > box.max.x;
 }
 
+// The weight u' gets at x inside Cv with a taper of `taper` m (WakeParameters::region_taper):
+// the product over the horizontal axes x and y of r(q), q = (distance from x to the nearer of
+// Cv's two faces on that axis) / taper, r(q) = 3 q^2 - 2 q^3 for q < 1 and 1 beyond: 0 on the
+// faces, C1 across them. Vertical faces only: the floor and the surface are handled by images
+// (vortex/filament_images.h). 1 everywhere for taper <= 0 (the paper's cut).
+double taperWeight(const Domain& region, const Vec3& x, double taper);
+
 }  // namespace wake

@@ -1,6 +1,6 @@
 wake_add_gtest(vortex_tests
   SOURCES filament_set_test.cpp biot_savart_test.cpp vortex_tree_test.cpp self_induction_test.cpp
-          separation_detection_test.cpp
+          separation_detection_test.cpp filament_images_test.cpp
   LIBS wake_vortex)
 
 # Separation detection on a real channel flow past a cylinder (needs the runner for the scene).

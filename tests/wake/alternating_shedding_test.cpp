@@ -1,0 +1,138 @@
+// The shedding mode (wake/alternating_shedding.h) on the static cylinder channel
+// (cylinder_static_quick: D = 1 m, v0 = 1.5 m/s, 1.5 m deep), with Re0 lowered to 500 so that
+// both shoulders separate from the start and St raised to 0.6 so that events come every 0.56 s:
+// D and f derived from the sampled cylinder and recorded; one event sheds one vertical line per
+// side chosen, from the floor to the surface, one shed core off the shoulder, with the
+// circulation U_e^2 / (2 f) of the separation point an independent search picks, its vorticity
+// in the shear layer's sense; events alternate sides.
+#include "wake/alternating_shedding.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../runner/scene_paths.h"
+#include "runner/scene_config.h"
+#include "runner/scene_error.h"
+#include "runner/simulation.h"
+#include "variants/variant_registry.h"
+#include "vortex/biot_savart.h"
+
+namespace wake {
+namespace {
+
+constexpr double kCentreY = 4.0, kStrouhal = 0.6;
+
+nlohmann::json sheddingDocument() {
+  std::ifstream in(test::scenePath("cylinder_static_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["wake"] = {{"critical_reynolds", 500.0}, {"emission", "shedding"}, {"strouhal", kStrouhal}};
+  return doc;
+}
+
+SceneConfig sheddingCylinder() {
+  return parseScene(sheddingDocument(), test::scenePath("cylinder_static_quick"));
+}
+
+TEST(AlternatingShedding, FrequencyAndLengthsDerivedFromTheSampledBody) {
+  Simulation sim(sheddingCylinder(), "filament", makeDefaultRegistry(), 1);
+  const WakeParameters& w = sim.state().wake;
+  // The cylinder's samples lie on its surface, 2 r = 1 m across.
+  EXPECT_NEAR(w.body_width, 1.0, 0.01);
+  EXPECT_DOUBLE_EQ(w.emission_frequency, 2.0 * kStrouhal * 1.5 / w.body_width);
+  EXPECT_DOUBLE_EQ(w.region_margin, 1.5 * w.body_width);
+  EXPECT_DOUBLE_EQ(w.region_taper, w.body_width);
+  EXPECT_TRUE(w.surface_images);
+  const nlohmann::json& recorded = sim.scene().resolved["wake"];
+  EXPECT_EQ(recorded["emission"], "shedding");
+  EXPECT_DOUBLE_EQ(recorded["body_width"].get<double>(), w.body_width);
+  EXPECT_DOUBLE_EQ(recorded["emission_frequency"].get<double>(), w.emission_frequency);
+  EXPECT_DOUBLE_EQ(sim.state().next_emission_time, 1.0 / w.emission_frequency);
+}
+
+TEST(AlternatingShedding, EmissionFrequencyIsRejectedWhereItIsDerived) {
+  nlohmann::json doc = sheddingDocument();
+  doc["wake"]["emission_frequency"] = 5.0;
+  try {
+    parseScene(doc, "shedding.json");
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("wake.emission_frequency"), std::string::npos) << what;
+    EXPECT_NE(what.find("strouhal"), std::string::npos) << what;
+  }
+  EXPECT_EQ(shedSide(1), 1);
+  EXPECT_EQ(shedSide(2), -1);
+  EXPECT_EQ(shedSide(7), 1);
+}
+
+// One call of emitShedFilaments per side on a developed flow, against a search of the
+// separation result written here.
+TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
+  Simulation sim(sheddingCylinder(), "wcsph", makeDefaultRegistry(), 1);
+  for (int k = 0; k < 60; ++k) sim.step();
+  SimulationState& s = sim.state();
+  s.fluid_grid.build(s.fluid.position);
+  SeparationResult separation;
+  detectSeparation(s, s.wake.critical_reynolds, separation);
+  NeighbourLists scratch;
+  const double core = std::max(s.wake.core_radius, s.wake.shed_core_ratio * s.wake.body_width);
+  for (const int side : {1, -1}) {
+    double best = -1.0;
+    std::uint32_t at = 0;
+    for (const std::uint32_t p : separation.points)
+      if (side * (s.boundary.position[p].y - kCentreY) > 0.0 && separation.reynolds[p] > best)
+        best = separation.reynolds[p], at = p;
+    ASSERT_GT(best, 0.0) << "no separation point on side " << side;
+    FilamentSet out;
+    ASSERT_EQ(emitShedFilaments(s, separation, side, out, scratch), 1u);
+    const Filament& f = out.filament(0);
+    const double speed = norm(separation.mean_relative_velocity[at]);
+    EXPECT_NEAR(f.circulation, speed * speed / (2.0 * s.wake.emission_frequency),
+                1e-12 * f.circulation);
+    EXPECT_DOUBLE_EQ(f.core_radius, core);
+    const auto nodes = out.nodes(0);
+    ASSERT_GE(nodes.size(), 5u);  // 1.5 m of liquid at node_spacing 0.25 m, less at the shoulder
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      // On the shoulder's vertical, one core across the flow from the 0.5 m radius.
+      EXPECT_NEAR(side * (nodes[k].y - kCentreY), 0.5 + core, 0.02) << "node " << k;
+      EXPECT_NEAR(nodes[k].x, 5.0, 0.1) << "node " << k;
+      if (k > 0) EXPECT_LE(norm(nodes[k] - nodes[k - 1]), s.wake.node_spacing + 1e-12);
+    }
+    // Floor to surface, downwards on the +y side (vorticity -z there), upwards on the -y side.
+    const Vec3 top = side > 0 ? nodes.front() : nodes.back();
+    const Vec3 bottom = side > 0 ? nodes.back() : nodes.front();
+    EXPECT_DOUBLE_EQ(bottom.z, 0.0);
+    EXPECT_NEAR(top.z, 1.5, s.kernel.supportRadius());
+    EXPECT_EQ(out.segmentEnabled()[nodes.size() - 1], 0);
+    EXPECT_EQ(out.enabledSegmentCount(), nodes.size() - 1);
+    // The shear layer's sense: between the line and the cylinder the line drives the liquid
+    // upstream (the +y line turns clockwise seen from above, the -y one anticlockwise).
+    const Vec3 inboard{5.0, kCentreY + side * 0.5 * (0.5 + core), 0.75};
+    Vec3 u;
+    inducedVelocity(out, std::span<const Vec3>(&inboard, 1), std::span<Vec3>(&u, 1));
+    EXPECT_LT(u.x, 0.0) << "side " << side;
+  }
+}
+
+// Through three events of the filament variant: one line each, sides +, -, + in turn.
+TEST(AlternatingShedding, EventsAlternateSides) {
+  Simulation sim(sheddingCylinder(), "filament", makeDefaultRegistry(), 1);
+  SimulationState& s = sim.state();
+  std::vector<double> born_y;
+  while (born_y.size() < 3 && s.time < 2.0) {
+    sim.step();
+    if (s.wake_diagnostics.elements_emitted == 0) continue;
+    ASSERT_EQ(s.wake_diagnostics.elements_emitted, 1u) << "t = " << s.time;
+    const auto nodes = s.filaments.nodes(s.filaments.filamentCount() - 1);
+    born_y.push_back(nodes[0].y);
+  }
+  ASSERT_EQ(born_y.size(), 3u);
+  EXPECT_GT(born_y[0], kCentreY + 0.5);
+  EXPECT_LT(born_y[1], kCentreY - 0.5);
+  EXPECT_GT(born_y[2], kCentreY + 0.5);
+}
+
+}  // namespace
+}  // namespace wake
