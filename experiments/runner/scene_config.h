@@ -96,7 +96,10 @@ struct SceneConfig {
 
 // Reads and validates a scene file; throws SceneError naming the file, the key and the allowed
 // range on any problem (unknown key, wrong type, value out of range, inconsistent geometry).
-SceneConfig loadSceneFile(const std::string& path);
+// `overrides` ("dotted.key=value", wake-run --set) replace or add single values of the document
+// first; a value that is not JSON is taken as a string ("wake.emission=sections"). A malformed
+// assignment, or a key through a value that is not an object, is a SceneError naming it.
+SceneConfig loadSceneFile(const std::string& path, const std::vector<std::string>& overrides = {});
 // Same for a JSON document already in memory; `origin` names it in error messages.
 SceneConfig parseScene(const nlohmann::json& document, const std::string& origin);
 

@@ -311,7 +311,38 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   return s;
 }
 
-SceneConfig loadSceneFile(const std::string& path) {
+namespace {
+
+void applyOverride(nlohmann::json& doc, const std::string& assignment, const std::string& file) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError(file, assignment, "an override needs the form dotted.key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) value = text;
+  nlohmann::json* at = &doc;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (part.empty()) throw SceneError(file, key, "an override's key has an empty part");
+    if (!at->is_object())
+      throw SceneError(
+          file, key,
+          "cannot be overridden: '" + key.substr(0, start - 1) + "' is not an object in the scene");
+    if (dot == std::string::npos) {
+      (*at)[part] = value;
+      return;
+    }
+    at = &(*at)[part];
+    if (at->is_null()) *at = nlohmann::json::object();
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+SceneConfig loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw SceneError(path, "<file>", "cannot be opened for reading");
   nlohmann::json doc;
@@ -323,6 +354,7 @@ SceneConfig loadSceneFile(const std::string& path) {
     // e.g. out_of_range 406: a number beyond double range such as 1e400.
     throw SceneError(path, "<file>", std::string("is not usable JSON: ") + e.what());
   }
+  for (const std::string& o : overrides) applyOverride(doc, o, path);
   return parseScene(doc, path);
 }
 

@@ -45,6 +45,9 @@ options:
   --out PATH             output file (default: SCENE-NAME_VARIANT.h5 in the current folder)
   --threads N            OpenMP threads (default: OpenMP's default, usually all cores)
   --output-interval T    simulated seconds between frames (default: time.output_interval)
+  --set KEY=VALUE        replace one value of the scene before it is read (repeatable), e.g.
+                         --set wake.emission=sections --set fluid.viscosity_alpha=0.02; the
+                         output records the scene as changed
   --checkpoint-every N   write a checkpoint every N steps (and when stopped by a signal)
   --checkpoint PATH      the checkpoint file (default: the output path + ".ckpt"), replaced
                          atomically each time
@@ -71,6 +74,7 @@ struct Options {
   std::string out;
   std::string resume;
   std::string checkpoint;
+  std::vector<std::string> overrides;
   long long checkpoint_every = 0;
   int threads = 0;
   bool quiet = false;
@@ -123,6 +127,8 @@ Options parseOptions(int argc, char** argv) {
       o.output_interval = parseNumber(a, value(), false);
     } else if (a == "--checkpoint-every") {
       o.checkpoint_every = static_cast<long long>(parseNumber(a, value(), true));
+    } else if (a == "--set") {
+      o.overrides.push_back(value());
     } else if (a == "--checkpoint") {
       o.checkpoint = value();
     } else if (a == "--resume") {
@@ -137,6 +143,8 @@ Options parseOptions(int argc, char** argv) {
       usageError("only one scene file is allowed (got '" + o.scene + "' and '" + a + "')");
     }
   }
+  if (!o.resume.empty() && !o.overrides.empty())
+    usageError("--resume continues the checkpointed scene as it was: --set cannot change it");
   if (!o.resume.empty() && !o.scene.empty())
     usageError("--resume takes the scene from the checkpoint: drop '" + o.scene + "'");
   if (!o.list_variants && o.scene.empty() && o.resume.empty()) usageError("no scene file given");
@@ -186,7 +194,7 @@ int main(int argc, char** argv) {
         throw wake::CheckpointError(opt.resume + ": " + e.what());
       }
     } else {
-      wake::SceneConfig scene = wake::loadSceneFile(opt.scene);
+      wake::SceneConfig scene = wake::loadSceneFile(opt.scene, opt.overrides);
       const std::string variant = opt.variant.value_or(scene.default_variant);
       try {
         registry.find(variant);

@@ -45,9 +45,24 @@ void computePressureViscosityForces(SimulationState& state) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < nb; ++k)
     boundary_term[k] = b.density[k] > 0.0 ? b.pressure[k] / (b.density[k] * b.density[k]) : 0.0;
+  // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
+  // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it
+  // with the resolved flow's viscosity would leave -(damping of u') in v for good, a field that
+  // grows against u'. Without a wake stage u' is 0 and the velocity is read as it is.
+  bool any_induced = false;
+  for (std::size_t i = 0; i < f.induced_velocity.size() && !any_induced; ++i)
+    any_induced = f.induced_velocity[i].x != 0.0 || f.induced_velocity[i].y != 0.0 ||
+                  f.induced_velocity[i].z != 0.0;
+  std::vector<Vec3> sph_velocity;
+  if (any_induced) {
+    sph_velocity.resize(f.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) sph_velocity[i] = f.velocity[i] - f.induced_velocity[i];
+  }
+  const Vec3* velocity = any_induced ? sph_velocity.data() : f.velocity.data();
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Vec3 xi = f.position[i], vi = f.velocity[i];
+    const Vec3 xi = f.position[i], vi = velocity[i];
     const double rho_i = f.density[i];
     const double pi_term = pressure_term[i];
     Vec3 a = prm.gravity;
@@ -59,7 +74,7 @@ void computePressureViscosityForces(SimulationState& state) {
       const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
       const double b_ij = (rho_i + f.density[j]) * (r2 + eps_h2);
       const double pressure = pi_term + pressure_term[j];
-      const double viscosity = -visc_fluid * approachingRate(vi - f.velocity[j], xij);
+      const double viscosity = -visc_fluid * approachingRate(vi - velocity[j], xij);
       a -= xij * (dW.num * f.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
     }
     const double visc_b = visc_boundary / rho_i;

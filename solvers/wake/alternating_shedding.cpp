@@ -39,6 +39,10 @@ void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& bound
   if (w.region_taper < 0.0) w.region_taper = w.body_width;
 }
 
+double shedCoreRadius(const WakeParameters& w, double width, double support_radius) {
+  return std::max(w.shed_core_ratio * width, support_radius);
+}
+
 int shedSide(long long event) {
   return event % 2 != 0 ? 1 : -1;
 }
@@ -129,7 +133,7 @@ std::size_t emitShedFilaments(const SimulationState& state, const SeparationResu
     std::vector<Vec3> nodes = shoulders(b, body, c, side, z, 0.5 * w.node_spacing);
     if (nodes.empty()) continue;
     const double width = crossFlowWidth(b, id, w.flow_velocity);
-    const double core = std::max(w.core_radius, w.shed_core_ratio * width);
+    const double core = shedCoreRadius(w, width, state.kernel.supportRadius());
     for (Vec3& x : nodes) x += c * (side * core);
     // Vorticity along -side z: nodes run down the line on the +c side, up it on the -c side.
     if (side > 0) std::reverse(nodes.begin(), nodes.end());

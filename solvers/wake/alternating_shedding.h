@@ -33,6 +33,13 @@ double crossFlowWidth(const BoundaryParticles& boundary, std::uint16_t body,
 // std::invalid_argument in the shedding mode without an obstacle.
 void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& boundary);
 
+// delta_s, m: the core radius of a line shed by a body `width` (D, m) across: shed_core_ratio x
+// D, at least the SPH support radius h. A smaller core is a structure the SPH cannot carry: on
+// cylinder_static_quick (D = 1 m = 2 h), lines of core h / 2 gave a near-wake u' whose SPH part
+// grew against it (correlation -0.8 to -0.9 at x/D = 1-5, the total v' 40-60 % of u''s); with
+// core h the correlation is -0.15 to -0.4 and the total v' is u''s (README, shedding mode).
+double shedCoreRadius(const WakeParameters& w, double width, double support_radius);
+
 // The side an event sheds from: event k (the one at time k / f, k >= 1) sheds from side +1 for
 // odd k and -1 for even k, so the sides alternate and a resumed run continues the sequence.
 int shedSide(long long event);
@@ -44,7 +51,7 @@ int shedSide(long long event);
 // nodes at most node_spacing apart. Node k lies at the body's shoulder at its height (its
 // particles' extreme c . x on `side` within half a node spacing in z; where the body has none,
 // the nearest height that has), moved delta_s across the flow into the liquid: the separated
-// shear layer. delta_s = max(core_radius, shed_core_ratio x D_body) is also the line's core.
+// shear layer. delta_s = shedCoreRadius(D_body) is also the line's core.
 // Circulation U_e^2 / (2 f) (shed_circulation.h, with f = 2 f_s: half a shedding period), U_e
 // the mean liquid speed relative to the body within h of the separation point with the largest
 // Re_i on that side; the vorticity points along -side x z (the +c side's shear layer turns

@@ -77,7 +77,8 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
   SeparationResult separation;
   detectSeparation(s, s.wake.critical_reynolds, separation);
   NeighbourLists scratch;
-  const double core = std::max(s.wake.core_radius, s.wake.shed_core_ratio * s.wake.body_width);
+  const double core = shedCoreRadius(s.wake, s.wake.body_width, s.kernel.supportRadius());
+  EXPECT_DOUBLE_EQ(core, 0.5);  // h: 0.25 D is thinner than the kernel on the quick cylinder
   for (const int side : {1, -1}) {
     double best = -1.0;
     std::uint32_t at = 0;
@@ -98,7 +99,9 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
       // On the shoulder's vertical, one core across the flow from the 0.5 m radius.
       EXPECT_NEAR(side * (nodes[k].y - kCentreY), 0.5 + core, 0.02) << "node " << k;
       EXPECT_NEAR(nodes[k].x, 5.0, 0.1) << "node " << k;
-      if (k > 0) EXPECT_LE(norm(nodes[k] - nodes[k - 1]), s.wake.node_spacing + 1e-12);
+      if (k > 0) {
+        EXPECT_LE(norm(nodes[k] - nodes[k - 1]), s.wake.node_spacing + 1e-12);
+      }
     }
     // Floor to surface, downwards on the +y side (vorticity -z there), upwards on the -y side.
     const Vec3 top = side > 0 ? nodes.front() : nodes.back();
