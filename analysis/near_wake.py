@@ -16,8 +16,11 @@ across the flow at mid-depth (from its boundary particles), U the flow speed pas
 The experimental reference (experimental_strouhal) is the circular cylinder's St(Re): Roshko
 1954 (NACA Report 1191): St = 0.212 - 4.5/Re for 50 <= Re <= 150 and St = 0.212 - 2.7/Re for
 300 <= Re <= 2000; St 0.19-0.21 over 2000-2e5 (Norberg 2003, J. Fluids Struct. 17, 57-96); no
-shedding below Re = 47 (Williamson 1996, Annu. Rev. Fluid Mech. 28, 477-539). The run's Reynolds
-number uses the artificial viscosity's nu = alpha h c / 10 (Monaghan 1992) plus the physical one.
+shedding below Re = 47 (Williamson 1996, Annu. Rev. Fluid Mech. 28, 477-539). Two Reynolds
+numbers are reported: the resolved one, with the artificial viscosity's nu = alpha h c / 10
+(Monaghan 1992), the Re the SPH flow itself has; and the nominal one, U D rho0 / mu with the
+scene's fluid.dynamic_viscosity, the Re Eq. 4 and the wake synthesis stand for. The experimental
+band is taken at the nominal Re: the synthesised wake models the flow the resolution cannot carry.
 
     /usr/bin/python3 analysis/near_wake.py RUN.h5 [--skip 0.3] [--csv OUT.csv]
 """
@@ -66,10 +69,11 @@ class ProbeSeries:
 @dataclass
 class NearWake:
     body: Body
-    reynolds: float
+    reynolds: float  # resolved: U D / (alpha h c / 10)
     probes: list = field(default_factory=list)  # [ProbeSeries]
     surface_time: np.ndarray = None  # (T,) s
     surface_elevation: np.ndarray = None  # (T, C) m, each column less its time mean
+    nominal_reynolds: float = math.nan  # U D rho0 / mu (fluid.dynamic_viscosity)
 
 
 def experimental_strouhal(reynolds: float):
@@ -122,6 +126,15 @@ def run_reynolds(parameters: dict, body: Body) -> float:
     h = float(parameters["discretisation"]["support_radius"])
     nu = alpha * h * c / 10.0
     return body.speed * body.width / nu if nu > 0 else math.inf
+
+
+def nominal_reynolds(parameters: dict, body: Body) -> float:
+    """U D rho0 / mu with the scene's fluid.dynamic_viscosity and rest_density (the loader's
+    defaults, 1 Pa s and 1000 kg/m^3, where the record has none)."""
+    fl = parameters.get("fluid", {})
+    mu = float(fl.get("dynamic_viscosity", 1.0))
+    rho = float(fl.get("rest_density", 1000.0))
+    return body.speed * body.width * rho / mu
 
 
 def collect(path, skip: float = 0.3) -> NearWake:
@@ -180,7 +193,8 @@ def collect(path, skip: float = 0.3) -> NearWake:
     probes = [ProbeSeries(xd, yd, t, vel[:, q]) for q, (xd, yd) in enumerate(offsets)]
     with np.errstate(invalid="ignore"):
         elevation = elevation - np.nanmean(elevation, axis=0)
-    return NearWake(body, run_reynolds(run.parameters, body), probes, t, elevation)
+    return NearWake(body, run_reynolds(run.parameters, body), probes, t, elevation,
+                    nominal_reynolds(run.parameters, body))
 
 
 def spectrum(t: np.ndarray, y: np.ndarray):
@@ -290,15 +304,18 @@ def summary(nw: NearWake) -> dict:
     deficit at x/D = 2, surface elevation rms, periods recorded."""
     rows = probe_stats(nw)
     at = {(r["x_over_d"], r["y_over_d"]): r for r in rows}
-    band = experimental_strouhal(nw.reynolds)
+    band = experimental_strouhal(nw.nominal_reynolds)
     t = nw.probes[0].time
     record = float(t[-1] - t[0]) if len(t) > 1 else 0.0
     periods = record * 0.2 * nw.body.speed / nw.body.width
     # Fewer than two periods of a St = 0.2 shedding: no spectral peak there means anything.
     st = wake_strouhal(nw) if periods >= 2.0 else math.nan
     out = {
-        "reynolds": nw.reynolds, "width": nw.body.width, "speed": nw.body.speed,
+        "reynolds": nw.reynolds, "nominal_reynolds": nw.nominal_reynolds,
+        "width": nw.body.width, "speed": nw.body.speed,
         "strouhal": st,
+        # Half a bin of the record's spectrum in St: the resolution of the measured St.
+        "strouhal_resolution": 0.5 * nw.body.width / (nw.body.speed * record) if record > 0 else math.inf,
         "strouhal_band": band,
         "periods_recorded": periods,
         "v_rms_2": at[(2.0, 0.0)]["v_rms"], "v_rms_5": at[(5.0, 0.0)]["v_rms"],
@@ -309,7 +326,7 @@ def summary(nw: NearWake) -> dict:
     return out
 
 
-NEAR_WAKE_HEADERS = ("variant", "Re", "St", "St experiment", "periods", "v'rms/U x/D=2", "v'rms/U x/D=5",
+NEAR_WAKE_HEADERS = ("variant", "Re resolved", "Re nominal", "St", "St experiment", "periods", "v'rms/U x/D=2", "v'rms/U x/D=5",
                      "u'rms/U x/D=2", "deficit x/D=2", "surface rms /D", "surface peak Hz")
 
 
@@ -338,7 +355,8 @@ def near_wake_report(runs: dict, out: Path, skip: float = 0.3) -> str:
             continue
         s = summary(nw)
         band = s["strouhal_band"]
-        rows.append([variant, f"{s['reynolds']:.0f}", _fmt(s["strouhal"]),
+        rows.append([variant, f"{s['reynolds']:.0f}", f"{s['nominal_reynolds']:.0f}",
+                     _fmt(s["strouhal"]),
                      "no shedding (Re < 47)" if band is None else f"{band[0]:.3f}-{band[1]:.3f}",
                      f"{s['periods_recorded']:.1f}", _fmt(s["v_rms_2"]), _fmt(s["v_rms_5"]),
                      _fmt(s["u_rms_2"]), _fmt(s["deficit_2"]), _fmt(s["elevation_rms_over_d"], 4),
@@ -376,8 +394,9 @@ def main(argv=None):
     nw = collect(a.run, a.skip)
     rows = probe_stats(nw)
     s = summary(nw)
-    print(f"D = {s['width']:.3f} m, U = {s['speed']:.3f} m/s, Re = {s['reynolds']:.0f}, "
-          f"St = {s['strouhal']:.3f} (experiment: {s['strouhal_band']}), "
+    print(f"D = {s['width']:.3f} m, U = {s['speed']:.3f} m/s, Re resolved {s['reynolds']:.0f}, "
+          f"nominal {s['nominal_reynolds']:.0f}, St = {s['strouhal']:.3f} +- "
+          f"{s['strouhal_resolution']:.3f} (experiment at the nominal Re: {s['strouhal_band']}), "
           f"{s['periods_recorded']:.1f} shedding periods at St 0.2 recorded")
     print("x/D  y/D  samples  deficit  u'rms/U  v'rms/U  f(Hz)  St")
     for r in rows:

@@ -39,7 +39,10 @@ from table_writer import write_tables  # noqa: E402
 from wake_metrics import frame_metrics, in_box  # noqa: E402
 from wake_results import flow_direction, read_run  # noqa: E402
 
-VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st")
+VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st",
+                 # The filament variant with the paper's own sampling (wake.emission "sections"),
+                 # run by the main command beside the scenes' default shedding mode.
+                 "filament_sections")
 METRICS = ("enstrophy", "mean_abs_vorticity", "ring_coherence", "elements_alive",
            "surface_count", "mean_abs_curvature", "p95_abs_curvature")
 HEADERS = ("variant", "frames", "enstrophy m^3/s^2", "mean abs omega 1/s", "ring coherence",

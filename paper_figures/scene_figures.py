@@ -333,6 +333,7 @@ def scene_figure(results, base, out, text, scene=None, frame=-1, cell_spacings=0
     fig.suptitle(_suptitle(text, name, missing) + "\ntop: liquid surface (colour field c = 1/2) by speed; "
                  f"bottom: particles by {plabel.split()[0]}, filaments red, vortex particles x", fontsize=10)
     save_figure(fig, out)
+    write_near_wake(runs, out, text, name, missing, frame)
 
 
 def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacings=0.75, figure="scene figure"):
@@ -357,6 +358,20 @@ def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacing
     fig.suptitle(_suptitle(text, name, missing) + "\nliquid surface (colour field c = 1/2) in time",
                  fontsize=10)
     save_figure(fig, out)
+    write_near_wake(runs, out, text, name, missing, -1)
+
+
+def near_wake_path(out) -> Path:
+    """Where a scene figure's near-wake close-up goes: <out stem>_near_wake.png beside it."""
+    out = Path(out)
+    return out.with_name(out.stem + "_near_wake.png")
+
+
+def write_near_wake(runs, out, text, name, missing, frame):
+    """The near-wake close-up (paper_figures/near_wake_figure.py) of the same runs and frame."""
+    from near_wake_figure import near_wake_figure
+
+    near_wake_figure(runs, near_wake_path(out), _suptitle(text.split(":")[0], name, missing), frame)
 
 
 def parse_args(doc, argv, sequence=False):

@@ -15,6 +15,14 @@ WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 # Runs already completed in $out are skipped (delete the folder to start afresh).
 /usr/bin/python3 "$root/experiments/matrix/run_matrix.py" --scenes quick --out "$out" \
   --threads "$threads" --time "$sim_time"
+# The paper's own filament sampling (Fig. 3 section loops) beside the scenes' shedding mode, so
+# that its numbers stay reported: the static cylinder with wake.emission "sections".
+sections="$out/cylinder_static_quick_filament_sections.h5"
+if [[ ! -f "$sections" ]]; then
+  "$build/experiments/runner/wake-run" "$root/experiments/scenes/cylinder_static_quick.json" \
+    --variant filament --set wake.emission=sections --time "$sim_time" --threads "$threads" \
+    --out "$sections" --quiet
+fi
 runs=("$out"/cylinder_static_quick_*.h5 "$out"/bunny_quick_*.h5 "$out"/cylinder_moving_quick_*.h5)
 py=/usr/bin/python3
 $py "$root/analysis/stage_table.py" "${runs[@]}" --out "$out/timings"

@@ -1,2 +1,4 @@
-# One folder per analytic validation case: its program, exact solution and tolerances.
+# One folder per validation case: its program, exact solution (or experimental reference) and
+# tolerances.
 add_subdirectory(vortex_ring)
+add_subdirectory(near_wake)

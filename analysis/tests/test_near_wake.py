@@ -86,6 +86,8 @@ def test_body_width_speed_and_reynolds(channel_wake):
     assert b.speed == U and b.depth == DEPTH / 2
     assert np.allclose(b.centre, CENTRE)
     assert channel_wake.reynolds == pytest.approx(U * D / (0.01 * 0.5 * 40.0 / 10.0))
+    # The record has no dynamic_viscosity: the loader's 1 Pa s with rho0 = 1000 kg/m^3.
+    assert channel_wake.nominal_reynolds == pytest.approx(U * D * 1000.0 / 1.0)
 
 
 def test_probe_statistics_match_the_closed_form(channel_wake):
@@ -105,6 +107,8 @@ def test_probe_statistics_match_the_closed_form(channel_wake):
 def test_wake_strouhal_and_surface(channel_wake):
     s = near_wake.summary(channel_wake)
     assert s["strouhal"] == pytest.approx(ST, abs=0.005)
+    assert s["strouhal_band"] == near_wake.experimental_strouhal(channel_wake.nominal_reynolds)
+    assert s["strouhal_resolution"] == pytest.approx(0.5 * D / (U * 12.0), rel=0.02)
     assert s["elevation_rms"] == pytest.approx(ETA / math.sqrt(2), rel=0.03)
     assert s["elevation_peak_hz"] == pytest.approx(F_SURFACE, abs=0.02)
 

@@ -83,7 +83,7 @@ def test_near_wake_table_is_written_per_variant(tmp_path):
     nw = near_wake.collect(results / "cylinder_static_quick_filament.h5")
     direct = near_wake.summary(nw)["v_rms_2"]
     row = next(r for r in table if r.startswith("filament,")).split(",")
-    assert float(row[5]) == float(f"{direct:.3f}")
+    assert float(row[near_wake.NEAR_WAKE_HEADERS.index("v'rms/U x/D=2")]) == float(f"{direct:.3f}")
     assert direct > 0.0  # the synthetic swirl moves v at x/D = 2
     img = mpimg.imread(tmp_path / "summary_near_wake.png")
     assert img.std() > 0.01

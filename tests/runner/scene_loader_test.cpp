@@ -170,6 +170,31 @@ TEST(SceneLoader, MissingOrBrokenFileIsNamed) {
   }
 }
 
+// wake-run --set: one value replaced, a nested key created, a bare word read as a string, and
+// every malformed override named.
+TEST(SceneLoader, OverridesReplaceSingleValuesBeforeReading) {
+  const std::string path = test::scenePath("cylinder_static_quick");
+  const SceneConfig s = loadSceneFile(
+      path, {"fluid.viscosity_alpha=0.02", "wake.emission=sections", "time.end_time=3"});
+  EXPECT_EQ(s.sph.viscosity_alpha, 0.02);
+  EXPECT_EQ(s.end_time, 3.0);
+  EXPECT_EQ(s.wake.emission, WakeParameters::Emission::kSections);
+  EXPECT_EQ(s.resolved["fluid"]["viscosity_alpha"], 0.02);
+  EXPECT_EQ(s.document["wake"]["emission"], "sections");
+  const SceneConfig nested = loadSceneFile(path, {"faults.max_speed=40"});
+  EXPECT_EQ(nested.fault_limits.max_speed, 40.0);
+  for (const std::string bad : {"fluid.viscosity_alpha", "=3", "fluid..x=1", "name.x=1"}) {
+    try {
+      loadSceneFile(path, {bad});
+      ADD_FAILURE() << "override '" << bad << "' was accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  // A key the scene does not know is the loader's usual error.
+  EXPECT_THROW(loadSceneFile(path, {"fluid.viscosity=0.1"}), SceneError);
+}
+
 TEST(EditDistance, CountsEdits) {
   EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(editDistance("", "abc"), 3u);

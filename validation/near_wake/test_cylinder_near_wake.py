@@ -1,0 +1,73 @@
+"""Near-wake validation of the wake variants on the quick static cylinder (issue 17, item 5).
+
+Runs `wake-run` (path in WAKE_RUN) on experiments/scenes/cylinder_static_quick.json for 16 s
+(its shedding mode, the scene's default) with every variant, one thread each, and measures the
+near wake with analysis/near_wake.py, the same probes the main command reports:
+
+- the filament variants' centreline v'_rms/U at x/D = 1, 1.5, 2 and 3 is at least 3x wcsph's
+  (plain WCSPH: particle noise, no shedding at its resolved Re);
+- their Strouhal number lies in the experimental band for a circular cylinder at the scene's
+  nominal Re (near_wake.experimental_strouhal), widened by half a bin of the 11 s record's
+  spectrum (0.03 in St): the spectrum cannot place the peak closer than that;
+- every variant completes the scene's time without a fault (exit code 0).
+The vortex particle baseline is measured the same way and printed, not held to the 3x.
+"""
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "analysis"))
+import near_wake  # noqa: E402
+
+SCENE = ROOT / "experiments" / "scenes" / "cylinder_static_quick.json"
+VARIANTS = ("wcsph", "filament", "filament_st", "vortex_particle")
+CLOSE_PROBES = (1.0, 1.5, 2.0, 3.0)
+
+
+@pytest.fixture(scope="module")
+def wakes(tmp_path_factory):
+    wake_run = os.environ.get("WAKE_RUN")
+    if not wake_run:
+        pytest.fail("WAKE_RUN must name the wake-run program (CTest sets it)")
+    out = tmp_path_factory.mktemp("near_wake")
+    result = {}
+    for v in VARIANTS:
+        h5 = out / f"cylinder_static_quick_{v}.h5"
+        run = subprocess.run([wake_run, str(SCENE), "--variant", v, "--time", "16", "--threads", "1",
+                              "--out", str(h5), "--quiet"], capture_output=True, text=True)
+        assert run.returncode == 0, f"{v}: exit {run.returncode}\n{run.stderr}"
+        result[v] = near_wake.collect(h5)
+    return result
+
+
+def centreline(nw) -> dict:
+    return {r["x_over_d"]: r["v_rms"] for r in near_wake.probe_stats(nw) if r["y_over_d"] == 0.0}
+
+
+def test_filament_variants_shed_a_wake_three_times_livelier_than_wcsph(wakes):
+    base = centreline(wakes["wcsph"])
+    for v in VARIANTS:
+        line = centreline(wakes[v])
+        print(v, " ".join(f"x/D {x:g}: {line[x]:.3f} ({line[x] / base[x]:.1f}x)" for x in CLOSE_PROBES))
+    for v in ("filament", "filament_st"):
+        line = centreline(wakes[v])
+        for x in CLOSE_PROBES:
+            assert line[x] >= 3.0 * base[x], (v, x, line[x], base[x])
+
+
+def test_filament_strouhal_number_in_the_experimental_band(wakes):
+    for v in ("filament", "filament_st", "vortex_particle", "wcsph"):
+        s = near_wake.summary(wakes[v])
+        print(f"{v}: St {s['strouhal']:.3f} +- {s['strouhal_resolution']:.3f}, band "
+              f"{s['strouhal_band']} at nominal Re {s['nominal_reynolds']:.0f}")
+    for v in ("filament", "filament_st"):
+        s = near_wake.summary(wakes[v])
+        lo, hi = s["strouhal_band"]
+        tol = s["strouhal_resolution"]
+        assert lo - tol <= s["strouhal"] <= hi + tol, (v, s["strouhal"], lo, hi, tol)
