@@ -20,6 +20,7 @@ void readFluid(JsonReader r, SphParameters& p) {
       r.number("boundary_viscosity_alpha", p.boundary_viscosity_alpha, Range::closed(0.0, 10.0));
   p.clamp_negative_pressure = r.boolean("clamp_negative_pressure", p.clamp_negative_pressure);
   p.dynamic_viscosity = r.number("dynamic_viscosity", p.dynamic_viscosity, Range::positive());
+  p.viscosity_on_induced = r.boolean("viscosity_on_induced", p.viscosity_on_induced);
   const std::string bp = r.choice("boundary_pressure", "ghost", {"ghost", "mirrored", "akinci"});
   p.boundary_pressure = bp == "mirrored" ? BoundaryPressure::kMirrored
                         : bp == "akinci" ? BoundaryPressure::kAkinci
@@ -109,6 +110,12 @@ void readWake(JsonReader r, SceneConfig& s) {
                       ? WakeParameters::Circulation::kPaper
                       : WakeParameters::Circulation::kPhysical;
   w.paper_scale = r.number("paper_scale", w.paper_scale, Range::positive());
+  // Eqs. 6-7 give a section loop's circulation from one separation point; a shed line takes
+  // its half period's flux.
+  if (shedding && w.circulation == WakeParameters::Circulation::kPaper)
+    r.fail("circulation",
+           "\"paper\" (Eqs. 6-7) applies to wake.emission \"sections\"; the "
+           "shedding mode sheds U_e^2 / (2 f) per line");
   w.ordering = r.choice("ordering", "angle", {"angle", "chain"}) == "chain"
                    ? WakeParameters::Ordering::kChain
                    : WakeParameters::Ordering::kAngle;

@@ -29,6 +29,10 @@ struct SphParameters {
   double support_radius = 0.1;             // h, m: the kernel is zero at r >= h
   double spacing = 0.05;                   // initial particle spacing, m (h/2 gives ~33 neighbours)
   double dynamic_viscosity = 1.0;          // mu, Pa s: only used in the Reynolds number (Eq. 4)
+  // false: the artificial viscosity acts on the SPH part of the velocity, v - u', so the wake's
+  // synthesised u' is not damped as resolved flow (pressure_viscosity_forces.cpp); true: on the
+  // whole velocity, as until 2026-12-17. No effect without a wake stage (u' = 0).
+  bool viscosity_on_induced = false;
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
 };
 

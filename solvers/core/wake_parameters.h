@@ -29,9 +29,9 @@ struct WakeParameters {
   // D, m: the first obstacle's width across v0 (horizontal), measured on its boundary particles
   // at build time; 0 until then. Sets f_s and the shedding mode's derived lengths.
   double body_width = 0.0;
-  // Shedding mode: core radius of a shed line, as a fraction of D, at least the support radius
-  // h (wake/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A street's
-  // vortices are of order D / 4 across a few diameters behind the body.
+  // Shedding mode: core radius of a shed line, as a fraction of D, at least 2 core_radius (h by
+  // default; wake/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A
+  // street's vortices are of order D / 4 across a few diameters behind the body.
   double shed_core_ratio = 0.25;
   // m: u' is multiplied by a C1 ramp (3 q^2 - 2 q^3, q = distance inside Cv's face / taper) near
   // Cv's faces across the horizontal directions, so that u' fades out instead of being cut

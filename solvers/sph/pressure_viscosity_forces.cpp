@@ -48,9 +48,11 @@ void computePressureViscosityForces(SimulationState& state) {
   // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
   // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it
   // with the resolved flow's viscosity would leave -(damping of u') in v for good, a field that
-  // grows against u'. Without a wake stage u' is 0 and the velocity is read as it is.
+  // grows against u'. Without a wake stage u' is 0 and the velocity is read as it is;
+  // fluid.viscosity_on_induced restores the whole velocity.
   bool any_induced = false;
-  for (std::size_t i = 0; i < f.induced_velocity.size() && !any_induced; ++i)
+  for (std::size_t i = 0;
+       !prm.viscosity_on_induced && i < f.induced_velocity.size() && !any_induced; ++i)
     any_induced = f.induced_velocity[i].x != 0.0 || f.induced_velocity[i].y != 0.0 ||
                   f.induced_velocity[i].z != 0.0;
   std::vector<Vec3> sph_velocity;

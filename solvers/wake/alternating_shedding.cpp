@@ -39,8 +39,8 @@ void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& bound
   if (w.region_taper < 0.0) w.region_taper = w.body_width;
 }
 
-double shedCoreRadius(const WakeParameters& w, double width, double support_radius) {
-  return std::max(w.shed_core_ratio * width, support_radius);
+double shedCoreRadius(const WakeParameters& w, double width) {
+  return std::max(w.shed_core_ratio * width, 2.0 * w.core_radius);
 }
 
 int shedSide(long long event) {
@@ -133,7 +133,7 @@ std::size_t emitShedFilaments(const SimulationState& state, const SeparationResu
     std::vector<Vec3> nodes = shoulders(b, body, c, side, z, 0.5 * w.node_spacing);
     if (nodes.empty()) continue;
     const double width = crossFlowWidth(b, id, w.flow_velocity);
-    const double core = shedCoreRadius(w, width, state.kernel.supportRadius());
+    const double core = shedCoreRadius(w, width);
     for (Vec3& x : nodes) x += c * (side * core);
     // Vorticity along -side z: nodes run down the line on the +c side, up it on the -c side.
     if (side > 0) std::reverse(nodes.begin(), nodes.end());

@@ -34,11 +34,10 @@ double crossFlowWidth(const BoundaryParticles& boundary, std::uint16_t body,
 void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& boundary);
 
 // delta_s, m: the core radius of a line shed by a body `width` (D, m) across: shed_core_ratio x
-// D, at least the SPH support radius h. A smaller core is a structure the SPH cannot carry: on
-// cylinder_static_quick (D = 1 m = 2 h), lines of core h / 2 gave a near-wake u' whose SPH part
-// grew against it (correlation -0.8 to -0.9 at x/D = 1-5, the total v' 40-60 % of u''s); with
-// core h the correlation is -0.15 to -0.4 and the total v' is u''s (README, shedding mode).
-double shedCoreRadius(const WakeParameters& w, double width, double support_radius);
+// D, at least 2 core_radius (the support radius h by default). A thinner core is a
+// structure the SPH cannot carry: its SPH part grows against it (README, "Shedding mode",
+// measured with experiments/wake_consistency.py; wake.core_radius 0.125 gives h / 2 there).
+double shedCoreRadius(const WakeParameters& w, double width);
 
 // The side an event sheds from: event k (the one at time k / f, k >= 1) sheds from side +1 for
 // odd k and -1 for even k, so the sides alternate and a resumed run continues the sequence.

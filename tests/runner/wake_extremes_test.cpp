@@ -22,8 +22,11 @@ nlohmann::json sceneDocument(const std::string& name) {
   return nlohmann::json::parse(in);
 }
 
+// The quick cylinder with the paper's own sampling (the extremes below are of Eqs. 5-7 and the
+// section loops; the scene's default is the shedding mode) and `wake` on top.
 nlohmann::json cylinderWith(const nlohmann::json& wake) {
   nlohmann::json doc = sceneDocument("cylinder_static_quick");
+  doc["wake"]["emission"] = "sections";
   for (const auto& [key, value] : wake.items()) doc["wake"][key] = value;
   return doc;
 }

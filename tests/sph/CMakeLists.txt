@@ -1,7 +1,8 @@
 set(_scene_dir ${CMAKE_SOURCE_DIR}/experiments/scenes)
 # The SPH stages on states built from scene files, against exact answers (lattice sums, the
 # conserved energy of the inviscid equations).
-wake_add_gtest(sph_tests SOURCES boundary_pressure_test.cpp start_relaxation_test.cpp LIBS wake_runner)
+wake_add_gtest(sph_tests SOURCES boundary_pressure_test.cpp start_relaxation_test.cpp
+  induced_viscosity_test.cpp LIBS wake_runner)
 target_compile_definitions(sph_tests PRIVATE WAKE_SCENE_DIR="${_scene_dir}")
 target_include_directories(sph_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/runner)
 

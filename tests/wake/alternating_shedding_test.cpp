@@ -62,6 +62,9 @@ TEST(AlternatingShedding, EmissionFrequencyIsRejectedWhereItIsDerived) {
     EXPECT_NE(what.find("wake.emission_frequency"), std::string::npos) << what;
     EXPECT_NE(what.find("strouhal"), std::string::npos) << what;
   }
+  nlohmann::json paper = sheddingDocument();
+  paper["wake"]["circulation"] = "paper";
+  EXPECT_THROW(parseScene(paper, "shedding.json"), SceneError);
   EXPECT_EQ(shedSide(1), 1);
   EXPECT_EQ(shedSide(2), -1);
   EXPECT_EQ(shedSide(7), 1);
@@ -77,7 +80,7 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
   SeparationResult separation;
   detectSeparation(s, s.wake.critical_reynolds, separation);
   NeighbourLists scratch;
-  const double core = shedCoreRadius(s.wake, s.wake.body_width, s.kernel.supportRadius());
+  const double core = shedCoreRadius(s.wake, s.wake.body_width);
   EXPECT_DOUBLE_EQ(core, 0.5);  // h: 0.25 D is thinner than the kernel on the quick cylinder
   for (const int side : {1, -1}) {
     double best = -1.0;
