@@ -45,12 +45,22 @@ VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_s
                  "filament_sections")
 METRICS = ("enstrophy", "mean_abs_vorticity", "ring_coherence", "elements_alive",
            "surface_count", "mean_abs_curvature", "p95_abs_curvature")
+MAX_FRAMES = 41  # frames per run the metrics are computed on, evenly spaced
 HEADERS = ("variant", "frames", "enstrophy m^3/s^2", "mean abs omega 1/s", "ring coherence",
            "elements alive", "surface particles", "mean abs kappa 1/m", "p95 abs kappa 1/m")
 
 
-def run_series(path) -> list[dict]:
-    """One row per frame that has a wake region: the metrics of the module docstring."""
+def sampled_frames(count: int, max_frames: int) -> list[int]:
+    """Frame indices: all of them, or max_frames evenly spaced from the first to the last (the
+    vorticity of a frame costs about a second on the quick scenes; a 16 s run has 161 frames)."""
+    if count <= max_frames:
+        return list(range(count))
+    return sorted(set(np.round(np.linspace(0, count - 1, max_frames)).astype(int).tolist()))
+
+
+def run_series(path, max_frames: int = MAX_FRAMES) -> list[dict]:
+    """One row per sampled frame (sampled_frames) that has a wake region: the metrics of the
+    module docstring."""
     run = read_run(path)
     p = run.parameters
     h = p["discretisation"]["support_radius"]
@@ -60,7 +70,7 @@ def run_series(path) -> list[dict]:
     steps = run.steps
     alive = steps.get("filaments_alive", 0 * steps["step"]) + steps.get("vortex_particles", 0 * steps["step"])
     rows = []
-    for k in range(len(run.frame_names)):
+    for k in sampled_frames(len(run.frame_names), max_frames):
         fr = run.frame(k)
         region = frame_region(fr)
         if region is None:

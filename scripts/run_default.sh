@@ -1,26 +1,33 @@
 #!/usr/bin/env bash
 # The default experiment, small enough for a laptop: the quick versions of the paper's three
-# scenes (static cylinder, bunny, moving cylinder) with every registered variant, 2 simulated
-# seconds each on 2 threads, then the timing tables (Table 1 beside the paper's, all runs) and
-# figures (Figures 4-7, wake metrics per variant, step times, last frames) in results/default/.
+# scenes (static cylinder, bunny, moving cylinder) with every registered variant on 2 threads,
+# the static cylinder for 16 simulated seconds (its wake sheds every 3.3 s: the near-wake
+# statistics need two periods after the first 30 %), the other two for 2 s; then the timing
+# tables (Table 1 beside the paper's, all runs) and figures (Figures 4-7 and their near-wake
+# close-ups, wake metrics per variant, step times, last frames) in results/default/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${WAKE_BUILD_DIR:-$root/build}
 out=${WAKE_RESULTS_DIR:-$root/results/default}
 threads=${WAKE_THREADS:-2}
 sim_time=${WAKE_DEFAULT_TIME:-2}
+cylinder_time=${WAKE_CYLINDER_TIME:-16}
 bash "$root/scripts/setup.sh"
 WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
 
 # Runs already completed in $out are skipped (delete the folder to start afresh).
-/usr/bin/python3 "$root/experiments/matrix/run_matrix.py" --scenes quick --out "$out" \
-  --threads "$threads" --time "$sim_time"
+/usr/bin/python3 "$root/experiments/matrix/run_matrix.py" --scenes cylinder_static_quick \
+  --out "$out" --threads "$threads" --time "$cylinder_time"
+/usr/bin/python3 "$root/experiments/matrix/run_matrix.py" --scenes bunny_quick cylinder_moving_quick \
+  --out "$out" --threads "$threads" --time "$sim_time"
 # The paper's own filament sampling (Fig. 3 section loops) beside the scenes' shedding mode, so
-# that its numbers stay reported: the static cylinder with wake.emission "sections".
+# that its numbers stay reported: the static cylinder with wake.emission "sections", in the
+# same Cv as the shedding runs (margin 1.5 D, D = 1 m) so that the wake metrics in Cv compare.
 sections="$out/cylinder_static_quick_filament_sections.h5"
 if [[ ! -f "$sections" ]]; then
   "$build/experiments/runner/wake-run" "$root/experiments/scenes/cylinder_static_quick.json" \
-    --variant filament --set wake.emission=sections --time "$sim_time" --threads "$threads" \
+    --variant filament --set wake.emission=sections --set wake.region_margin=1.5 \
+    --time "$cylinder_time" --threads "$threads" \
     --out "$sections" --quiet
 fi
 runs=("$out"/cylinder_static_quick_*.h5 "$out"/bunny_quick_*.h5 "$out"/cylinder_moving_quick_*.h5)

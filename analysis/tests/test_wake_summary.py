@@ -87,3 +87,10 @@ def test_near_wake_table_is_written_per_variant(tmp_path):
     assert direct > 0.0  # the synthetic swirl moves v at x/D = 2
     img = mpimg.imread(tmp_path / "summary_near_wake.png")
     assert img.std() > 0.01
+
+
+def test_long_runs_are_sampled_evenly_to_their_last_frame():
+    assert ws.sampled_frames(6, 41) == list(range(6))
+    picked = ws.sampled_frames(161, 41)
+    assert len(picked) == 41 and picked[0] == 0 and picked[-1] == 160
+    assert set(np.diff(picked)) == {4}

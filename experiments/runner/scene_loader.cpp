@@ -85,6 +85,7 @@ void readWake(JsonReader r, SceneConfig& s) {
   if (shedding) {
     w.strouhal = r.number("strouhal", w.strouhal, {0.0, 1.0, true, false});
     w.shed_core_ratio = r.number("shed_core_ratio", w.shed_core_ratio, {0.0, 1.0, true, false});
+    w.shed_columns = r.boolean("shed_columns", w.shed_columns);
   } else {
     w.emission_frequency =
         r.number("emission_frequency", w.emission_frequency, {0.0, 1.0e6, true, false});

@@ -33,6 +33,11 @@ struct WakeParameters {
   // default; wake/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A
   // street's vortices are of order D / 4 across a few diameters behind the body.
   double shed_core_ratio = 0.25;
+  // Shedding mode: a line moves as a column, every node with the mean SPH velocity of the
+  // line's wet nodes plus its own induced velocity, so it stays vertical as its images assume.
+  // false: each node with the SPH velocity where it is; the channel's vertical shear (slow
+  // liquid at the floor) then lays the lines down along the flow within seconds (README).
+  bool shed_columns = true;
   // m: u' is multiplied by a C1 ramp (3 q^2 - 2 q^3, q = distance inside Cv's face / taper) near
   // Cv's faces across the horizontal directions, so that u' fades out instead of being cut
   // (a cut is a sheet of divergence that pressure removes). 0: cut (the paper). Shedding mode

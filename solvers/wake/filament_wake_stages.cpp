@@ -147,6 +147,9 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   // A vertex out of the liquid (above the local surface, below beta) has no SPH velocity; it
   // moves with the mean of its filament's wet vertices so the polygon stays together. A filament
   // with no wet vertex has left the liquid and is removed.
+  // The shedding mode's lines move as columns (WakeParameters::shed_columns).
+  const bool columns =
+      s.wake.emission == WakeParameters::Emission::kShedding && s.wake.shed_columns;
   work.remove.assign(fs.filamentCount(), 0);
   for (std::size_t f = 0; f < fs.filamentCount(); ++f) {
     const Filament& fil = fs.filament(f);
@@ -163,7 +166,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
     }
     mean = mean / static_cast<double>(wet);
     for (std::size_t k = fil.first_node; k < fil.first_node + fil.node_count; ++k) {
-      Vec3 v = work.wet[k] ? work.node_velocity[k] : mean;
+      Vec3 v = work.wet[k] && !columns ? work.node_velocity[k] : mean;
       if (induced) v += work.self_velocity[k];
       nodes[k] += v * s.dt;
     }

@@ -21,7 +21,10 @@
 namespace wake {
 namespace {
 
-std::vector<Vec3> accelerations(bool on_induced, bool split) {
+// What the liquid of the tank moves with: v alone; v + w, all of it resolved; v + w with u' = w.
+enum class Motion { kResolved, kBothResolved, kWInduced };
+
+std::vector<Vec3> accelerations(bool on_induced, Motion motion) {
   std::ifstream in(test::scenePath("hydrostatic_quick"));
   nlohmann::json doc = nlohmann::json::parse(in);
   doc["fluid"]["viscosity_alpha"] = 0.5;
@@ -31,24 +34,9 @@ std::vector<Vec3> accelerations(bool on_induced, bool split) {
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 v{0.25 * f.position[i].z, 0.0, 0.0};
     const Vec3 w{0.0, 2.0 * f.position[i].x, 0.0};  // a shear the viscosity acts on
-    f.velocity[i] = v + w;
-    f.induced_velocity[i] = split ? w : Vec3{};
+    f.velocity[i] = motion == Motion::kResolved ? v : v + w;
+    f.induced_velocity[i] = motion == Motion::kWInduced ? w : Vec3{};
   }
-  updateFluidNeighbours(*state);
-  updateBoundaryNeighbours(*state);
-  computeSummationDensity(*state);
-  computeBoundaryPressure(*state);
-  computePressureViscosityForces(*state);
-  return f.acceleration;
-}
-
-std::vector<Vec3> withoutInduced() {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
-  doc["fluid"]["viscosity_alpha"] = 0.5;
-  auto state = buildInitialState(parseScene(doc, "<tank>"));
-  FluidParticles& f = state->fluid;
-  for (std::size_t i = 0; i < f.size(); ++i) f.velocity[i] = {0.25 * f.position[i].z, 0.0, 0.0};
   updateFluidNeighbours(*state);
   updateBoundaryNeighbours(*state);
   computeSummationDensity(*state);
@@ -64,10 +52,10 @@ double maxDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 
 TEST(InducedViscosity, ActsOnTheSphPartUnlessAskedOtherwise) {
-  const std::vector<Vec3> sph_only = withoutInduced();
-  const std::vector<Vec3> split = accelerations(false, true);
-  const std::vector<Vec3> whole = accelerations(false, false);  // u' = 0: v + w is all SPH
-  const std::vector<Vec3> damped = accelerations(true, true);   // u' = w, damped as SPH flow
+  const std::vector<Vec3> sph_only = accelerations(false, Motion::kResolved);
+  const std::vector<Vec3> split = accelerations(false, Motion::kWInduced);
+  const std::vector<Vec3> whole = accelerations(false, Motion::kBothResolved);
+  const std::vector<Vec3> damped = accelerations(true, Motion::kWInduced);  // u' damped as SPH flow
   ASSERT_EQ(split.size(), sph_only.size());
   const double scale = maxDifference(whole, sph_only);  // what the viscosity does to w
   EXPECT_GT(scale, 1e-3);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "../runner/scene_paths.h"
@@ -122,8 +123,31 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
   }
 }
 
-// Through three events of the filament variant: one line each, sides +, -, + in turn.
+// Horizontal extent (m) of the alive line with the most horizontal spread: 0 for vertical lines.
+double largestTilt(const FilamentSet& lines) {
+  double worst = 0.0;
+  for (std::size_t f = 0; f < lines.filamentCount(); ++f) {
+    const auto nodes = lines.nodes(f);
+    for (const Vec3& a : nodes)
+      for (const Vec3& b : nodes) worst = std::max(worst, std::hypot(a.x - b.x, a.y - b.y));
+  }
+  return worst;
+}
+
+// Through three events of the filament variant: one line each, sides +, -, + in turn. The lines
+// move as columns and stay vertical (to the spread their nodes' induced velocities give); moved
+// node by node, the channel's vertical shear tilts them along the flow.
 TEST(AlternatingShedding, EventsAlternateSides) {
+  {
+    nlohmann::json doc = sheddingDocument();
+    doc["wake"]["shed_columns"] = false;
+    Simulation nodewise(parseScene(doc, "x.json"), "filament", makeDefaultRegistry(), 1);
+    while (nodewise.state().time < 1.8) nodewise.step();
+    const double tilt = largestTilt(nodewise.state().filaments);
+    std::printf("node by node: largest horizontal spread of a line at %.2f s: %.3f m\n",
+                nodewise.state().time, tilt);
+    EXPECT_GT(tilt, 0.5);  // measured 0.90 m
+  }
   Simulation sim(sheddingCylinder(), "filament", makeDefaultRegistry(), 1);
   SimulationState& s = sim.state();
   std::vector<double> born_y;
@@ -135,6 +159,11 @@ TEST(AlternatingShedding, EventsAlternateSides) {
     born_y.push_back(nodes[0].y);
   }
   ASSERT_EQ(born_y.size(), 3u);
+  const double tilt = largestTilt(s.filaments);
+  std::printf("as columns: largest horizontal spread of a line at %.2f s: %.3f m\n", s.time, tilt);
+  // The shoulder samples of the cylinder at different heights lie up to a boundary spacing
+  // (0.125 m) apart around it, so a line is born that crooked; as columns it stays so (0.095 m).
+  EXPECT_LT(tilt, 0.15);
   EXPECT_GT(born_y[0], kCentreY + 0.5);
   EXPECT_LT(born_y[1], kCentreY - 0.5);
   EXPECT_GT(born_y[2], kCentreY + 0.5);
