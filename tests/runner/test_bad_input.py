@@ -135,7 +135,7 @@ def _set(doc, dotted, value):
     doc[int(last) if last.isdigit() else last] = value
 
 
-# (id, base scene, dotted key to set, value, fragments stderr must hold)
+# (id, base scene[:wake.emission], dotted key to set, value, fragments stderr must hold)
 BAD_VALUES = [
     ("misspelt-optional-key", "dam_break_quick", "fluid.viscosity_alpa", 0.05,
      ["key 'fluid.viscosity_alpa': is not a known key", "(did you mean 'viscosity_alpha'?)",
@@ -158,10 +158,12 @@ BAD_VALUES = [
      ["key 'discretisation.resort_interval': must be an integer in [0, 1e+06], got 2.5"]),
     ("unknown-choice", "dam_break_quick", "time.mode", "fixd",
      ["key 'time.mode': must be one of \"adaptive\", \"fixed\", got \"fixd\""]),
-    ("emission-frequency-negative", "cylinder_static_quick", "wake.emission_frequency", -1.0,
+    ("emission-frequency-negative", "cylinder_static_quick:sections", "wake.emission_frequency", -1.0,
      ["key 'wake.emission_frequency': must be in (0, 1e+06], got -1"]),
-    ("emission-frequency-zero", "cylinder_static_quick", "wake.emission_frequency", 0.0,
+    ("emission-frequency-zero", "cylinder_static_quick:sections", "wake.emission_frequency", 0.0,
      ["key 'wake.emission_frequency': must be in (0, 1e+06], got 0"]),
+    ("emission-frequency-in-shedding-mode", "cylinder_static_quick", "wake.emission_frequency", 5.0,
+     ["key 'wake.emission_frequency': is derived in the shedding mode", "wake.strouhal"]),
     ("region-length-zero", "cylinder_static_quick", "wake.region_length", 0.0,
      ["key 'wake.region_length': must be in (0, inf), got 0"]),
     ("region-length-negative", "cylinder_static_quick", "wake.region_length", -1.0,
@@ -194,7 +196,11 @@ BAD_VALUES = [
 @pytest.mark.parametrize("base,key,value,fragments",
                          [c[1:] for c in BAD_VALUES], ids=[c[0] for c in BAD_VALUES])
 def test_bad_value(tmp_path, base, key, value, fragments):
+    # "scene:mode": the scene with wake.emission = mode (the obstacle scenes default to shedding).
+    base, _, mode = base.partition(":")
     doc = scene(base)
+    if mode:
+        doc["wake"]["emission"] = mode
     _set(doc, key, value)
     r, path, out = run_scene(tmp_path, doc)
     assert_bad_input(r, path, out, *fragments)
