@@ -28,6 +28,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "analysis"))
+sys.path.insert(0, str(ROOT / "experiments" / "matrix"))
+from sweep import set_dotted  # noqa: E402
 from surface_metrics import frame_volumes  # noqa: E402
 from wake_metrics import velocity_gradient  # noqa: E402
 
@@ -49,11 +51,7 @@ def apply_overrides(doc: dict, overrides) -> dict:
             value = json.loads(text)
         except json.JSONDecodeError:
             value = text
-        at = doc
-        parts = key.split(".")
-        for p in parts[:-1]:
-            at = at.setdefault(p, {})
-        at[parts[-1]] = value
+        set_dotted(doc, key, value)
     return doc
 
 
