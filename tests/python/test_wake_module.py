@@ -1,4 +1,4 @@
-"""Tests of the `wake` Python module (solvers/python).
+"""Tests of the `wake` Python module (experiments/python).
 
 The module is found in $WAKE_PYTHON_DIR, else <repo>/build/python; wake-run in $WAKE_RUN, else
 next to the module's build folder (<build>/experiments/runner/wake-run).

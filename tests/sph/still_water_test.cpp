@@ -87,17 +87,18 @@ TEST(StillWater, LowViscosityTankComesToRest) {
 namespace wake {
 namespace {
 
-// The obstacle scenes at alpha = 0.02 (their shipped 0.05 was the lowest that survived with
-// pressure mirroring: at 0.02 the static cylinder left its domain at 4.1 s). Each runs its
-// whole scene time; measured max speed over every step 3.53 (static cylinder), 3.68 (bunny),
-// 3.62 m/s (towed cylinder) at v0 = 1.5 m/s. Bound: 4 v0, far below a blow-up.
+// The obstacle scenes at alpha = 0.01, half their shipped 0.02 (0.05 until 2026-12-17, the lowest
+// that survived with pressure mirroring: at 0.02 the static cylinder left its domain at 4.1 s).
+// Each runs its whole scene time; measured max speed sampled every 0.5 s 2.62-3.06 (static
+// cylinder), 2.38-2.97 (bunny), 2.27-2.63 m/s (towed cylinder) at v0 = 1.5 m/s
+// (experiments/matrix/run_low_viscosity.py SCENE --alpha 0.01). Bound: 4 v0, far below a blow-up.
 class ObstacleSceneAtLowViscosity : public testing::TestWithParam<const char*> {};
 
 TEST_P(ObstacleSceneAtLowViscosity, RunsItsWholeSceneTime) {
   std::ifstream in(test::scenePath(GetParam()));
   nlohmann::json doc = nlohmann::json::parse(in);
-  doc["fluid"]["viscosity_alpha"] = 0.02;
-  doc["fluid"]["boundary_viscosity_alpha"] = 0.02;
+  doc["fluid"]["viscosity_alpha"] = 0.01;
+  doc["fluid"]["boundary_viscosity_alpha"] = 0.01;
   const SceneConfig scene = parseScene(doc, test::scenePath(GetParam()));
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), kThreads);
   double max_speed = 0.0;

@@ -6,6 +6,7 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 HERE = Path(__file__).resolve().parent
@@ -44,3 +45,13 @@ def test_resting_tank_energy_kept_by_ghost_and_fed_by_mirroring():
     # Measured: ghost -0.007 J, mirrored +129 J over 0.05-0.3 s (the tank holds 440 J).
     assert abs(gained("ghost")) < 0.05
     assert gained("mirrored") > 10.0
+
+
+def test_front_is_the_bulk_not_a_lone_splash_and_arrival_is_the_first_sample_past_each_mark():
+    x = np.zeros((10_000, 3))
+    x[:, 0] = np.linspace(0.0, 1.0, 10_000)
+    x[-1, 0] = 5.0  # one particle splashed far ahead
+    assert 0.99 < run_low_viscosity.front_position(x) < 1.0
+    samples = [(0.1, 0.5), (0.2, 0.9), (0.3, 1.2), (0.4, 1.1)]
+    got = run_low_viscosity.arrival_times(samples, [0.9, 1.15, 2.0])
+    assert got == {0.9: 0.2, 1.15: 0.3, 2.0: None}
