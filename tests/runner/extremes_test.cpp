@@ -73,9 +73,15 @@ double cflBound(const nlohmann::json& doc) {
   return s.time_step.cfl * s.sph.support_radius / s.sph.speed_of_sound;
 }
 
+// The CFL bound lambda h / (c + v_max) at the surge's speed scale 2 sqrt(g H) (H = 0.4 m, the
+// column's height: 3.96 m/s; measured v_max 3.98 m/s at step 599): a fixed step at 0.9 of it
+// stays inside the live bound unless the liquid passes 8 m/s. (At 0.9 lambda h / c, the bound
+// at rest, the splash at the scene's alpha 0.02 crossed it at step 599.)
 TEST(Extremes, FixedStepAtNineTenthsOfTheCflBoundStaysStable) {
   nlohmann::json doc = smallDamBreak();
-  const double dt = 0.9 * cflBound(doc);
+  const double surge = 2.0 * std::sqrt(9.81 * 0.4);
+  const double c = doc["fluid"]["speed_of_sound"];
+  const double dt = 0.9 * cflBound(doc) * c / (c + surge);
   doc["time"]["mode"] = "fixed";
   doc["time"]["dt"] = dt;
   Simulation sim(parseScene(doc, "extreme.json"), "wcsph", makeDefaultRegistry(), 2);
@@ -103,7 +109,9 @@ TEST(Extremes, SingleLiquidParticleSettlesOnTheFloor) {
   // One thread: a parallel loop over one particle is all fork-join overhead.
   Simulation sim(parseScene(doc, "extreme.json"), "wcsph", makeDefaultRegistry(), 1);
   ASSERT_EQ(sim.state().fluid.size(), 1u);
-  const Outcome o = run(sim, 3000);
+  // 5,000 steps (2.8 s): at the scene's boundary alpha 0.02 it bounces on the floor until about
+  // 4,000 steps (|v| 0.052 m/s at 3,000, 0.006 at 4,000, 3e-4 at 5,000; 0.05 damped it by 3,000).
+  const Outcome o = run(sim, 5000);
   EXPECT_FALSE(o.stopped) << o.message;
   const Vec3 x = sim.state().fluid.position[0];
   // It fell (free fall takes 0.2 s) and came to rest. Alone, its own density is only
