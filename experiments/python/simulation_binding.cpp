@@ -309,22 +309,17 @@ read the property again afterwards; a view taken before must not be used.)");
         const FilamentSet& f = stateOf(s).filaments;
         std::vector<Vec3> nodes(f.nodes().begin(), f.nodes().end());
         std::vector<std::uint8_t> enabled(f.segmentEnabled().begin(), f.segmentEnabled().end());
-        std::vector<std::uint64_t> first, count;
-        std::vector<double> circulation, core;
-        for (const Filament& fil : f.filaments()) {
-          first.push_back(fil.first_node);
-          count.push_back(fil.node_count);
-          circulation.push_back(fil.circulation);
-          core.push_back(fil.core_radius);
-        }
+        const FilamentColumns columns = filamentColumns(f);
         py::dict out;
         out["nodes"] = py::array_t<double>({static_cast<py::ssize_t>(nodes.size()), py::ssize_t{3}},
                                            &nodes.data()->x);
         out["segment_enabled"] = py::array_t<std::uint8_t>(enabled.size(), enabled.data());
-        out["first"] = py::array_t<std::uint64_t>(first.size(), first.data());
-        out["count"] = py::array_t<std::uint64_t>(count.size(), count.data());
-        out["circulation"] = py::array_t<double>(circulation.size(), circulation.data());
-        out["core_radius"] = py::array_t<double>(core.size(), core.data());
+        out["first"] = py::array_t<std::uint64_t>(columns.first.size(), columns.first.data());
+        out["count"] = py::array_t<std::uint64_t>(columns.count.size(), columns.count.data());
+        out["circulation"] =
+            py::array_t<double>(columns.circulation.size(), columns.circulation.data());
+        out["core_radius"] =
+            py::array_t<double>(columns.core_radius.size(), columns.core_radius.data());
         return out;
       },
       "Copies of the alive filaments, the output's `filaments` group: nodes (M, 3) m, "

@@ -75,18 +75,11 @@ void writeFilaments(H5::Group& frame, const FilamentSet& set) {
   writeVec3Dataset(g, "nodes", nodes);
   const std::vector<std::uint8_t> enabled(set.segmentEnabled().begin(), set.segmentEnabled().end());
   writeVectorDataset(g, "segment_enabled", enabled, H5::PredType::NATIVE_UINT8);
-  std::vector<std::uint64_t> first, count;
-  std::vector<double> circulation, core;
-  for (const Filament& f : set.filaments()) {
-    first.push_back(f.first_node);
-    count.push_back(f.node_count);
-    circulation.push_back(f.circulation);
-    core.push_back(f.core_radius);
-  }
-  writeVectorDataset(g, "first", first, H5::PredType::NATIVE_UINT64);
-  writeVectorDataset(g, "count", count, H5::PredType::NATIVE_UINT64);
-  writeVectorDataset(g, "circulation", circulation, H5::PredType::NATIVE_DOUBLE);
-  writeVectorDataset(g, "core_radius", core, H5::PredType::NATIVE_DOUBLE);
+  const FilamentColumns c = filamentColumns(set);
+  writeVectorDataset(g, "first", c.first, H5::PredType::NATIVE_UINT64);
+  writeVectorDataset(g, "count", c.count, H5::PredType::NATIVE_UINT64);
+  writeVectorDataset(g, "circulation", c.circulation, H5::PredType::NATIVE_DOUBLE);
+  writeVectorDataset(g, "core_radius", c.core_radius, H5::PredType::NATIVE_DOUBLE);
 }
 
 // Group "vortex_particles": positions (P, 3) m, vorticity (P, 3) 1/s, volume (P,) m^3.

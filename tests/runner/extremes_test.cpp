@@ -73,15 +73,20 @@ double cflBound(const nlohmann::json& doc) {
   return s.time_step.cfl * s.sph.support_radius / s.sph.speed_of_sound;
 }
 
-// The CFL bound lambda h / (c + v_max) at the surge's speed scale 2 sqrt(g H) (H = 0.4 m, the
-// column's height: 3.96 m/s; measured v_max 3.98 m/s at step 599): a fixed step at 0.9 of it
-// stays inside the live bound unless the liquid passes 8 m/s. (At 0.9 lambda h / c, the bound
-// at rest, the splash at the scene's alpha 0.02 crossed it at step 599.)
+// The CFL bound lambda h / (c + v_max) at the surge's speed scale v = 2 sqrt(g H), H the
+// column's height (0.4 m: 3.96 m/s; measured v_max 3.98 m/s at step 599): a fixed step at 0.9
+// of it stays inside the live bound unless the liquid passes 8 m/s. (At 0.9 lambda h / c, the
+// bound at rest, the splash at the scene's alpha 0.02 crossed it at step 599.)
+double surgeCflBound(const nlohmann::json& doc) {
+  const SceneConfig s = parseScene(doc, "extreme.json");
+  const LiquidBlock& column = s.liquid_blocks.front();
+  const double surge = 2.0 * std::sqrt(norm(s.sph.gravity) * (column.max.z - column.min.z));
+  return s.time_step.cfl * s.sph.support_radius / (s.sph.speed_of_sound + surge);
+}
+
 TEST(Extremes, FixedStepAtNineTenthsOfTheCflBoundStaysStable) {
   nlohmann::json doc = smallDamBreak();
-  const double surge = 2.0 * std::sqrt(9.81 * 0.4);
-  const double c = doc["fluid"]["speed_of_sound"];
-  const double dt = 0.9 * cflBound(doc) * c / (c + surge);
+  const double dt = 0.9 * surgeCflBound(doc);
   doc["time"]["mode"] = "fixed";
   doc["time"]["dt"] = dt;
   Simulation sim(parseScene(doc, "extreme.json"), "wcsph", makeDefaultRegistry(), 2);
