@@ -32,6 +32,10 @@ void readDiscretisation(JsonReader r, SceneConfig& s) {
   s.sph.support_radius = r.requiredNumber("support_radius", Range::positive());
   s.sph.spacing =
       r.number("spacing", 0.5 * s.sph.support_radius, {0.0, s.sph.support_radius, true, true});
+  s.sph.kernel_shape =
+      r.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}) == "wendland_c2"
+          ? KernelShape::kWendlandC2
+          : KernelShape::kCubicSpline;
   s.resort_interval =
       static_cast<int>(r.integer("resort_interval", s.resort_interval, Range::closed(0, 1e6)));
   r.rejectUnknownKeys();

@@ -3,6 +3,8 @@ add_library(wake_core STATIC
   morton.cpp
   pipeline.cpp
   fluid_particles.cpp
+  smoothing_kernel.cpp
+  sph_parameters.cpp
   fault_check.cpp
   prescribed_path.cpp
 )

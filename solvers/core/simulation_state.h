@@ -12,12 +12,12 @@
 
 #include "core/boundary_particles.h"
 #include "core/channel_flow.h"
-#include "core/cubic_spline_kernel.h"
 #include "core/fault_check.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
 #include "core/prescribed_path.h"
+#include "core/smoothing_kernel.h"
 #include "core/sph_parameters.h"
 #include "core/state_components.h"
 #include "core/vec3.h"
@@ -57,7 +57,7 @@ struct SimulationState {
                   const Domain& box, const Domain& grid_box)
       : sph(sph_params),
         time_step(dt_params),
-        kernel(sph_params.support_radius),
+        kernel(sph_params.support_radius, sph_params.kernel_shape),
         domain(box),
         fluid_grid(grid_box.min, grid_box.max, sph_params.support_radius),
         boundary_grid(grid_box.min, grid_box.max, sph_params.support_radius) {}
@@ -65,7 +65,7 @@ struct SimulationState {
   SphParameters sph;
   TimeStepParameters time_step;
   FaultLimits fault_limits;
-  CubicSplineKernel kernel;
+  SmoothingKernel kernel;
   Domain domain;
   // The tank's inner faces (m); an open face (inflow, outflow, the top) lies at infinity. Filament
   // vertices are kept inside it (wake/solid_constraint.h). Default: no walls.

@@ -13,9 +13,9 @@ void computeBoundaryFillScales(SimulationState& state,
                                const Vec3& origin, std::span<const Vec3> wall_shifts,
                                std::span<const Vec3> obstacle_shifts) {
   BoundaryParticles& b = state.boundary;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const double s = state.sph.spacing, h = W.supportRadius();
-  const double rho0 = state.sph.rest_density, mass = rho0 * s * s * s;
+  const double rho0 = state.sph.rest_density, mass = liquidParticleMass(state.sph);
   b.fill_scale.assign(b.size(), 0.0);
   const auto n = static_cast<std::ptrdiff_t>(b.size());
 #pragma omp parallel for schedule(dynamic, 64)
@@ -48,7 +48,7 @@ void computeBoundaryPressure(SimulationState& state) {
   const FluidParticles& f = state.fluid;
   BoundaryParticles& b = state.boundary;
   const NeighbourLists& lists = state.boundary_neighbours;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   b.fill_scale.resize(b.size(), 0.0);  // states built by hand: no ghost pressure
   b.density.assign(b.size(), 0.0);
   b.pressure.assign(b.size(), 0.0);

@@ -20,7 +20,7 @@ inline double approachingRate(const Vec3& vij, const Vec3& xij) {
 void computePressureViscosityForces(SimulationState& state) {
   FluidParticles& f = state.fluid;
   const BoundaryParticles& b = state.boundary;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const SphParameters& prm = state.sph;
   const double h = W.supportRadius();
   const double eps_h2 = 0.01 * h * h;
@@ -73,7 +73,7 @@ void computePressureViscosityForces(SimulationState& state) {
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       const double r2 = squaredNorm(xij);
-      const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const SmoothingKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
       const double b_ij = (rho_i + f.density[j]) * (r2 + eps_h2);
       const double pressure = pi_term + pressure_term[j];
       const double viscosity = -visc_fluid * approachingRate(vi - velocity[j], xij);
@@ -84,7 +84,7 @@ void computePressureViscosityForces(SimulationState& state) {
     for (std::uint32_t k : state.boundary_neighbours.of(i)) {
       const Vec3 xib = xi - b.position[k];
       const double r2 = squaredNorm(xib);
-      const CubicSplineKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const SmoothingKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
       const double soft_r2 = r2 + eps_h2;
       const double friction = -visc_b * approachingRate(vi - b.velocity[k], xib);
       const double pressure = ghost ? own + boundary_term[k] : own;

@@ -7,7 +7,7 @@ namespace wake {
 void computeSummationDensity(SimulationState& state) {
   FluidParticles& f = state.fluid;
   const BoundaryParticles& b = state.boundary;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

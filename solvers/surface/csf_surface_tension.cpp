@@ -16,7 +16,7 @@ namespace {
 // its gradient), so the pass evaluates only dW/dr.
 void computeColour(const SimulationState& state, SurfaceTensionField& field) {
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   // V_j once per particle rather than once per pair: a division less in the pair loop.
   std::vector<double>& volume = field.volume;

@@ -16,7 +16,7 @@ void divergenceRatio(const SimulationState& state, std::span<const Vec3> field,
                      std::span<const std::uint8_t> include, std::span<const double> volume,
                      std::span<double> out) {
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const bool all = include.empty();
   const double dims = kTangential ? 2.0 : 3.0;
   const auto n = static_cast<std::ptrdiff_t>(f.size());

@@ -41,7 +41,7 @@ void checkParameters(const MicropolarParameters& p) {
 
 void computeMicropolarCurls(const SimulationState& state, MicropolarField& field) {
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   if (f.micro_rotation.size() != f.size())
@@ -93,7 +93,7 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
 double microRotationLaplacian(const SimulationState& state, std::span<const Vec3> omega,
                               std::vector<Vec3>& out) {
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   if (omega.size() != f.size())

@@ -11,7 +11,7 @@ namespace wake {
 
 void computeVorticity(const SimulationState& state, std::vector<Vec3>& vorticity) {
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   vorticity.resize(f.size());
 #pragma omp parallel for schedule(static)
@@ -32,7 +32,7 @@ void computeConfinement(const SimulationState& state, double epsilon,
   if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
     throw std::invalid_argument("computeConfinement: epsilon must be finite and >= 0");
   const FluidParticles& f = state.fluid;
-  const CubicSplineKernel& W = state.kernel;
+  const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   if (field.vorticity.size() != f.size())

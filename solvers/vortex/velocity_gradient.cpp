@@ -13,7 +13,7 @@ namespace {
 constexpr std::size_t kMinPointsForThreads = 2048;
 
 Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
-                const FluidParticles& fluid, const CubicSplineKernel& kernel,
+                const FluidParticles& fluid, const SmoothingKernel& kernel,
                 std::span<const Vec3> subtract) {
   auto velocity = [&](std::uint32_t j) {
     return subtract.empty() ? fluid.velocity[j] : fluid.velocity[j] - subtract[j];
@@ -54,7 +54,7 @@ Mat3 gradientAt(const Vec3& x, std::span<const std::uint32_t> neighbours,
 }  // namespace
 
 void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
-                         const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                         const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
                          std::span<Mat3> out, std::span<const Vec3> subtract) {
   if (!subtract.empty() && subtract.size() != fluid.size()) {
     throw std::invalid_argument("sphVelocityGradient: subtract must have one entry per particle");

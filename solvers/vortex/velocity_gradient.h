@@ -18,9 +18,9 @@
 #include <optional>
 #include <span>
 
-#include "core/cubic_spline_kernel.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_search.h"
+#include "core/smoothing_kernel.h"
 #include "core/vec3.h"
 #include "vortex/mat3.h"
 
@@ -62,7 +62,7 @@ inline std::optional<Mat3> renormalisationInverse(const Mat3& l) {
 // vortex particle stage passes fluid.induced_velocity so that vortex particles are not stretched
 // by their own induced field (that feedback blew the paper-size bunny up within 1.3 s).
 void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
-                         const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                         const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
                          std::span<Mat3> out, std::span<const Vec3> subtract = {});
 
 }  // namespace wake

@@ -5,7 +5,7 @@
 namespace wake {
 
 void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
-                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                          const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
                           double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
                           NeighbourLists& scratch, std::span<const Vec3> subtract) {
   if (velocities.size() != points.size() || wet.size() != points.size())

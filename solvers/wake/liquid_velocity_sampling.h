@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <span>
 
-#include "core/cubic_spline_kernel.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
+#include "core/smoothing_kernel.h"
 #include "core/vec3.h"
 
 namespace wake {
@@ -23,7 +23,7 @@ namespace wake {
 // u' they themselves put into the liquid (that moved a ring in still water by its own field with
 // self-induction off, and twice over with it on).
 void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
-                          const NeighbourSearch& fluid_grid, const CubicSplineKernel& kernel,
+                          const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
                           double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
                           NeighbourLists& scratch, std::span<const Vec3> subtract = {});
 

@@ -1,4 +1,4 @@
 wake_add_gtest(core_tests
-  SOURCES cubic_spline_kernel_test.cpp neighbour_search_test.cpp prescribed_path_test.cpp
+  SOURCES smoothing_kernel_test.cpp neighbour_search_test.cpp prescribed_path_test.cpp
           state_components_test.cpp
   LIBS wake_core)

@@ -46,6 +46,21 @@ TEST(SceneLoader, DefaultsAreRecordedInTheResolvedParameters) {
   EXPECT_EQ(s.resolved["time"]["mode"], "adaptive");
 }
 
+TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
+  SceneConfig s = parseScene(minimalScene(), "scene.json");
+  EXPECT_EQ(s.sph.kernel_shape, KernelShape::kCubicSpline);
+  EXPECT_EQ(s.resolved["discretisation"]["kernel"], "cubic_spline");
+  nlohmann::json doc = minimalScene();
+  doc["discretisation"]["kernel"] = "wendland_c2";
+  s = parseScene(doc, "scene.json");
+  EXPECT_EQ(s.sph.kernel_shape, KernelShape::kWendlandC2);
+  EXPECT_EQ(s.resolved["discretisation"]["kernel"], "wendland_c2");
+  doc["discretisation"]["kernel"] = "gaussian";
+  const std::string e = errorOf(doc);
+  EXPECT_NE(e.find("'discretisation.kernel'"), std::string::npos) << e;
+  EXPECT_NE(e.find("wendland_c2"), std::string::npos) << e;
+}
+
 TEST(SceneLoader, UnknownKeySuggestsTheClosestKnownKey) {
   nlohmann::json doc = minimalScene();
   doc["fluid"] = {{"sped_of_sound", 20.0}};

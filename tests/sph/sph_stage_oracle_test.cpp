@@ -1,7 +1,8 @@
 // Each WCSPH stage of variants/wcsph_stages.cpp, run as the pipeline runs it, against a
 // brute-force oracle written here from the stage's cited equation: the oracles loop over all
-// pairs (no neighbour search) and use their own cubic spline, so a wrong neighbour list, a
-// dropped or doubled term, or a wrong coefficient shows as a disagreement beyond round-off.
+// pairs (no neighbour search) and use their own kernels (cubic spline and Wendland C2), so a
+// wrong neighbour list, a dropped or doubled term, or a wrong coefficient shows as a
+// disagreement beyond round-off.
 // The state is small and built by hand: a jittered liquid lattice (fixed seed) over a two-layer
 // floor patch that moves sideways, so every boundary term is non-zero.
 //
@@ -87,21 +88,40 @@ std::unique_ptr<SimulationState> makeState(const SphParameters& params, bool flo
   return state;
 }
 
-// The cubic spline of Monaghan 1992 with support h, written from its definition:
-// W = sigma (6 q^3 - 6 q^2 + 1) for q <= 1/2, 2 sigma (1 - q)^3 for q < 1, sigma = 8 / (pi h^3).
-double oracleW(double r, double h) {
-  const double q = r / h, sigma = 8.0 / (std::numbers::pi * h * h * h);
+// The two kernels with support h, written from their definitions (q = r / h):
+// cubic spline (Monaghan 1992): W = sigma (6 q^3 - 6 q^2 + 1) for q <= 1/2, 2 sigma (1 - q)^3 for
+// q < 1, sigma = 8 / (pi h^3); Wendland C2 (Dehnen & Aly 2012 Table 1): W = sigma (1 - q)^4
+// (1 + 4 q) for q < 1, sigma = 21 / (2 pi h^3).
+double oracleW(double r, double h, KernelShape shape) {
+  const double q = r / h;
+  if (q >= 1.0) return 0.0;
+  if (shape == KernelShape::kWendlandC2)
+    return 21.0 / (2.0 * std::numbers::pi * h * h * h) * std::pow(1.0 - q, 4) * (1.0 + 4.0 * q);
+  const double sigma = 8.0 / (std::numbers::pi * h * h * h);
   if (q <= 0.5) return sigma * (6.0 * q * q * q - 6.0 * q * q + 1.0);
-  return q < 1.0 ? 2.0 * sigma * (1.0 - q) * (1.0 - q) * (1.0 - q) : 0.0;
+  return 2.0 * sigma * (1.0 - q) * (1.0 - q) * (1.0 - q);
 }
 
 // grad_i W(|x_ij|) = (dW/dr) x_ij / r; zero for the self pair.
-Vec3 oracleGradW(const Vec3& xij, double h) {
-  const double r = norm(xij), q = r / h, sigma = 8.0 / (std::numbers::pi * h * h * h);
+Vec3 oracleGradW(const Vec3& xij, double h, KernelShape shape) {
+  const double r = norm(xij), q = r / h;
   if (r == 0.0 || q >= 1.0) return {};
+  if (shape == KernelShape::kWendlandC2) {
+    const double sigma = 21.0 / (2.0 * std::numbers::pi * h * h * h);
+    return xij * (-20.0 * sigma / h * q * std::pow(1.0 - q, 3) / r);
+  }
+  const double sigma = 8.0 / (std::numbers::pi * h * h * h);
   const double dw_dr =
       q <= 0.5 ? sigma / h * (18.0 * q * q - 12.0 * q) : -6.0 * sigma / h * (1.0 - q) * (1.0 - q);
   return xij * (dw_dr / r);
+}
+
+constexpr KernelShape kShapes[] = {KernelShape::kCubicSpline, KernelShape::kWendlandC2};
+
+SphParameters stageParameters(KernelShape shape) {
+  SphParameters p = stageParameters();
+  p.kernel_shape = shape;
+  return p;
 }
 
 double relativeError(double got, double want) {
@@ -110,12 +130,13 @@ double relativeError(double got, double want) {
 
 // Akinci 2012 Eq. 4-5: V_b = 1 / sum_k W_bk over all boundary particles k (b included), unless a
 // known volume is given; Psi_b = rho0 V_b.
-std::vector<double> oraclePsi(const BoundaryParticles& b, double rho0, double h) {
+std::vector<double> oraclePsi(const BoundaryParticles& b, double rho0, double h,
+                              KernelShape shape) {
   std::vector<double> psi(b.size());
   for (std::size_t i = 0; i < b.size(); ++i) {
     double sum = 0.0;
     for (std::size_t k = 0; k < b.size(); ++k)
-      sum += oracleW(norm(b.position[i] - b.position[k]), h);
+      sum += oracleW(norm(b.position[i] - b.position[k]), h, shape);
     psi[i] = rho0 * (b.known_volume[i] > 0.0 ? b.known_volume[i] : 1.0 / sum);
   }
   return psi;
@@ -124,13 +145,13 @@ std::vector<double> oraclePsi(const BoundaryParticles& b, double rho0, double h)
 // Akinci 2012 Eq. 6: rho_i = sum_j m_j W_ij + sum_b Psi_b W_ib, all pairs.
 std::vector<double> oracleDensity(const FluidParticles& f, const std::vector<double>& mass,
                                   const BoundaryParticles& b, const std::vector<double>& psi,
-                                  double h) {
+                                  double h, KernelShape shape) {
   std::vector<double> rho(f.size(), 0.0);
   for (std::size_t i = 0; i < f.size(); ++i) {
     for (std::size_t j = 0; j < f.size(); ++j)
-      rho[i] += mass[j] * oracleW(norm(f.position[i] - f.position[j]), h);
+      rho[i] += mass[j] * oracleW(norm(f.position[i] - f.position[j]), h, shape);
     for (std::size_t k = 0; k < b.size(); ++k)
-      rho[i] += psi[k] * oracleW(norm(f.position[i] - b.position[k]), h);
+      rho[i] += psi[k] * oracleW(norm(f.position[i] - b.position[k]), h, shape);
   }
   return rho;
 }
@@ -173,8 +194,8 @@ Accelerations oracleAccelerations(const SimulationState& s) {
       const double approach = std::min(dot(resolved(i) - resolved(j), xij), 0.0);
       const double pi_ij = -2.0 * p.viscosity_alpha * h * c / (rho_i + rho_j) * approach /
                            (squaredNorm(xij) + 0.01 * h * h);
-      const Vec3 term =
-          -f.mass[j] * (own + f.pressure[j] / (rho_j * rho_j) + pi_ij) * oracleGradW(xij, h);
+      const Vec3 term = -f.mass[j] * (own + f.pressure[j] / (rho_j * rho_j) + pi_ij) *
+                        oracleGradW(xij, h, p.kernel_shape);
       a += term;
       scale += norm(term);
     }
@@ -187,7 +208,7 @@ Accelerations oracleAccelerations(const SimulationState& s) {
       const double approach = std::min(dot(resolved(i) - b.velocity[k], xib), 0.0);
       const double pi_ib = -p.boundary_viscosity_alpha * h * c / (2.0 * rho_i) * approach /
                            (squaredNorm(xib) + 0.01 * h * h);
-      const Vec3 term = -b.psi[k] * (own + p_b + pi_ib) * oracleGradW(xib, h);
+      const Vec3 term = -b.psi[k] * (own + p_b + pi_ib) * oracleGradW(xib, h, p.kernel_shape);
       a += term;
       scale += norm(term);
     }
@@ -267,52 +288,58 @@ TEST(SphStageOracle, NeighbourUpdateListsExactlyThePairsWithinTheSupport) {
 
 // akinci_boundary.h, Eq. 4-5 against oraclePsi; known volumes are kept exactly.
 TEST(SphStageOracle, AkinciBoundaryVolumesAreTheInverseKernelSums) {
-  auto state = makeState(stageParameters(), true);
-  const BoundaryParticles& b = state->boundary;
-  const double rho0 = state->sph.rest_density;
-  const std::vector<double> psi = oraclePsi(b, rho0, state->sph.support_radius);
-  double worst = 0.0, smallest = 1e300, largest = 0.0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (b.known_volume[k] > 0.0) {
-      EXPECT_EQ(b.volume[k], b.known_volume[k]) << "slot " << k;
-    } else {
-      worst = std::max(worst, relativeError(b.volume[k], psi[k] / rho0));
-      smallest = std::min(smallest, b.volume[k]);
-      largest = std::max(largest, b.volume[k]);
+  for (const KernelShape shape : kShapes) {
+    auto state = makeState(stageParameters(shape), true);
+    const BoundaryParticles& b = state->boundary;
+    const double rho0 = state->sph.rest_density;
+    const std::vector<double> psi = oraclePsi(b, rho0, state->sph.support_radius, shape);
+    double worst = 0.0, smallest = 1e300, largest = 0.0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (b.known_volume[k] > 0.0) {
+        EXPECT_EQ(b.volume[k], b.known_volume[k]) << "slot " << k;
+      } else {
+        worst = std::max(worst, relativeError(b.volume[k], psi[k] / rho0));
+        smallest = std::min(smallest, b.volume[k]);
+        largest = std::max(largest, b.volume[k]);
+      }
+      worst = std::max(worst, relativeError(b.psi[k], psi[k]));
     }
-    worst = std::max(worst, relativeError(b.psi[k], psi[k]));
+    std::printf("boundary volumes (kernel %d): max relative error %.3g\n", static_cast<int>(shape),
+                worst);
+    EXPECT_LT(worst, kPositiveSumTolerance);
+    // Face, edge and corner particles of the patch differ: the volumes are not one constant.
+    EXPECT_GT(largest, 1.3 * smallest);
   }
-  std::printf("boundary volumes: max relative error %.3g\n", worst);
-  EXPECT_LT(worst, kPositiveSumTolerance);
-  // Face, edge and corner particles of the patch differ: the volumes are not one constant.
-  EXPECT_GT(largest, 1.3 * smallest);
 }
 
 // summation_density.h (Akinci Eq. 6) against oracleDensity, with the oracle's own Psi_b. One
 // liquid mass changed by 1e-9 of itself must show, or the comparison could not fail.
 TEST(SphStageOracle, SummationDensityIsTheAllPairsKernelSum) {
-  auto state = makeState(stageParameters(), true);
-  runDensityStages(*state);
-  const FluidParticles& f = state->fluid;
-  const double h = state->sph.support_radius;
-  const std::vector<double> psi = oraclePsi(state->boundary, state->sph.rest_density, h);
-  const std::vector<double> want = oracleDensity(f, f.mass, state->boundary, psi, h);
-  double worst = 0.0, lowest = 1e300;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    worst = std::max(worst, relativeError(f.density[i], want[i]));
-    lowest = std::min(lowest, want[i]);
-  }
-  std::printf("summation density: max relative error %.3g\n", worst);
-  EXPECT_LT(worst, kPositiveSumTolerance);
-  EXPECT_GT(lowest, 0.0);
+  for (const KernelShape shape : kShapes) {
+    auto state = makeState(stageParameters(shape), true);
+    runDensityStages(*state);
+    const FluidParticles& f = state->fluid;
+    const double h = state->sph.support_radius;
+    const std::vector<double> psi = oraclePsi(state->boundary, state->sph.rest_density, h, shape);
+    const std::vector<double> want = oracleDensity(f, f.mass, state->boundary, psi, h, shape);
+    double worst = 0.0, lowest = 1e300;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      worst = std::max(worst, relativeError(f.density[i], want[i]));
+      lowest = std::min(lowest, want[i]);
+    }
+    std::printf("summation density (kernel %d): max relative error %.3g\n", static_cast<int>(shape),
+                worst);
+    EXPECT_LT(worst, kPositiveSumTolerance);
+    EXPECT_GT(lowest, 0.0);
 
-  std::vector<double> perturbed = f.mass;
-  perturbed[0] *= 1.0 + 1e-9;
-  const std::vector<double> off = oracleDensity(f, perturbed, state->boundary, psi, h);
-  double noticed = 0.0;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    noticed = std::max(noticed, relativeError(f.density[i], off[i]));
-  EXPECT_GT(noticed, 100.0 * kPositiveSumTolerance);
+    std::vector<double> perturbed = f.mass;
+    perturbed[0] *= 1.0 + 1e-9;
+    const std::vector<double> off = oracleDensity(f, perturbed, state->boundary, psi, h, shape);
+    double noticed = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      noticed = std::max(noticed, relativeError(f.density[i], off[i]));
+    EXPECT_GT(noticed, 100.0 * kPositiveSumTolerance);
+  }
 }
 
 // tait_equation_of_state.h in closed form, for gamma = 7 (the stage's repeated squaring) and
@@ -356,7 +383,9 @@ TEST(SphStageOracle, TaitEquationOfStateMatchesTheClosedForm) {
 // a positive sum (1e-13); pressure: that error times dp/drho = gamma B / rho0 (rho/rho0)^6 < 10 B
 // plus the rounding of the closed form: 1e-12 B.
 TEST(SphStageOracle, GhostBoundaryPressureIsTheScaledLiquidSum) {
-  auto state = makeState(stageParameters(), true);
+  // Wendland C2 here (the cubic spline is the default everywhere else), so each kernel has a
+  // boundary-term test besides the density and the accelerations, which run both.
+  auto state = makeState(stageParameters(KernelShape::kWendlandC2), true);
   BoundaryParticles& b = state->boundary;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> kappa(4.0, 8.0);
@@ -371,7 +400,8 @@ TEST(SphStageOracle, GhostBoundaryPressureIsTheScaledLiquidSum) {
   for (std::size_t k = 0; k < b.size(); ++k) {
     double sum = 0.0;
     for (std::size_t j = 0; j < f.size(); ++j)
-      sum += f.mass[j] * oracleW(norm(b.position[k] - f.position[j]), p.support_radius);
+      sum += f.mass[j] *
+             oracleW(norm(b.position[k] - f.position[j]), p.support_radius, p.kernel_shape);
     const double rho = b.fill_scale[k] * sum;
     const double pressure = rho > 0.0 ? std::max(oracleTait(rho, p), 0.0) : 0.0;
     if (rho == 0.0) {
@@ -398,14 +428,19 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
     BoundaryPressure mode;
     const char* name;
     bool induced, on_induced;
+    KernelShape shape = KernelShape::kCubicSpline;
   };
   double worst = 0.0;
-  for (const Case c : {Case{BoundaryPressure::kAkinci, "akinci", false, false},
-                       Case{BoundaryPressure::kMirrored, "mirrored", false, false},
-                       Case{BoundaryPressure::kGhost, "ghost", false, false},
-                       Case{BoundaryPressure::kGhost, "ghost", true, false},
-                       Case{BoundaryPressure::kGhost, "ghost", true, true}}) {
-    SphParameters params = stageParameters();
+  for (const Case c :
+       {Case{BoundaryPressure::kAkinci, "akinci", false, false},
+        Case{BoundaryPressure::kMirrored, "mirrored", false, false},
+        Case{BoundaryPressure::kGhost, "ghost", false, false},
+        Case{BoundaryPressure::kGhost, "ghost", true, false},
+        Case{BoundaryPressure::kGhost, "ghost", true, true},
+        Case{BoundaryPressure::kGhost, "ghost, Wendland C2", true, false, KernelShape::kWendlandC2},
+        Case{BoundaryPressure::kAkinci, "akinci, Wendland C2", false, false,
+             KernelShape::kWendlandC2}}) {
+    SphParameters params = stageParameters(c.shape);
     params.boundary_pressure = c.mode;
     params.clamp_negative_pressure = false;
     params.viscosity_on_induced = c.on_induced;

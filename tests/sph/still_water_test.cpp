@@ -30,13 +30,15 @@ struct RestingRun {
   double final_kinetic = 0.0;       // J, at the end of the run
 };
 
-RestingRun restingTank(double alpha, double seconds, double relaxation_time = 0.0) {
+RestingRun restingTank(double alpha, double seconds, double relaxation_time = 0.0,
+                       const char* kernel = "cubic_spline") {
   std::ifstream in(test::scenePath("hydrostatic_quick"));
   nlohmann::json doc = nlohmann::json::parse(in);
   doc["fluid"]["viscosity_alpha"] = alpha;
   doc["fluid"]["boundary_viscosity_alpha"] = alpha;
   doc["time"]["end_time"] = seconds;
   doc["time"]["relaxation_time"] = relaxation_time;
+  doc["discretisation"]["kernel"] = kernel;
   Simulation sim(parseScene(doc, "<resting tank>"), "wcsph", makeDefaultRegistry(), kThreads);
   sim.step();
   const EnergyBudget first = energyBudget(sim.state());
@@ -79,6 +81,20 @@ TEST(StillWater, InviscidTankKeepsItsEnergy) {
   EXPECT_LT(settled.final_kinetic, 0.25 * r.final_kinetic);
   EXPECT_LT(settled.max_speed_after_1s, 0.25);
   EXPECT_LT(settled.energy_spread, 1.0);
+
+  // The same settled start with the Wendland C2 kernel (discretisation.kernel; no pairing
+  // instability, core/smoothing_kernel.h): the settling releases 0.17 J instead of 1.65 J and the
+  // inviscid tank stays still. Measured over 10 s (docs/robustness.md "Still water"): max speed
+  // after 1 s 0.081 m/s, every step (per second 0.081 0.057 0.055 0.044 0.038 0.039 0.034 0.041
+  // 0.036 0.028), energy spread 0.0001 J, kinetic energy 0.0021 J at 10 s; the cubic spline's
+  // 0.204 m/s and 0.044 J. Bounds: issue 16's 0.1 m/s, and a quarter of the cubic spline's
+  // settled kinetic energy.
+  const RestingRun wendland = restingTank(0.0, 3.0, 3.0, "wendland_c2");
+  RecordProperty("max_speed_after_1s_wendland", std::to_string(wendland.max_speed_after_1s));
+  RecordProperty("final_kinetic_wendland", std::to_string(wendland.final_kinetic));
+  EXPECT_LT(wendland.max_speed_after_1s, 0.1);
+  EXPECT_LT(wendland.final_kinetic, 0.25 * settled.final_kinetic);
+  EXPECT_LT(wendland.energy_spread, 0.1);
 }
 
 // alpha = 0.01: the settling energy is damped, and settling the start lattice first

@@ -100,15 +100,20 @@ TEST(MicropolarScene, MicroRotationFollowsItsParticleThroughTheResort) {
 }
 
 // The swirl of swirl_scene.h under the defaults: the micro-rotation spins up from the swirl's
-// vorticity and gives it back through nu_t curl(omega), so more of L_z is left after 600 steps
-// (0.24 s): measured 0.6351 of the start against 0.5573 for wcsph (0.9910 against 0.9844 after
-// 300 steps). Longer runs of this scene leave the tank under either variant (the swirl climbs the
-// walls at alpha 0.02: particle 10 leaves at 0.33 s), so 0.24 s is where the two are compared.
+// vorticity and gives it back through nu_t curl(omega), so less of L_z is lost in 300 steps
+// (0.12 s): measured 0.9911 of the start kept against 0.9845 for wcsph, a loss of 0.89 % against
+// 1.55 % (0.57 of it). Compared at 300 steps because that is where the comparison is stable:
+// between 300 and 450 steps the swirl climbs the walls (0.64 of L_z left at 450) and what is left
+// at 600 depends on tiny perturbations (a 2.8e-5 change of the particle mass, 2026-12-18, moved
+// it from 0.6351 / 0.5573 to 0.5713 / 0.5918, micropolar / wcsph, reversing the order), while at
+// 300 steps a 5e-5 change of the speed of sound leaves all four digits. Bound: micropolar's loss
+// below 0.75 of wcsph's.
 TEST(MicropolarScene, SwirlKeepsMoreAngularMomentum) {
-  const double plain = swirlKept(smallScene(), "wcsph", 600);
-  const double micropolar = swirlKept(smallScene(), "micropolar", 600);
-  std::printf("L_z kept after 0.24 s: wcsph %.4f, micropolar %.4f\n", plain, micropolar);
-  EXPECT_GT(micropolar, plain + 0.04);
+  const double plain = swirlKept(smallScene(), "wcsph", 300);
+  const double micropolar = swirlKept(smallScene(), "micropolar", 300);
+  std::printf("L_z kept after 0.12 s: wcsph %.4f, micropolar %.4f\n", plain, micropolar);
+  EXPECT_LT(1.0 - micropolar, 0.75 * (1.0 - plain));
+  EXPECT_GT(micropolar, 0.98);  // the swirl is still the swirl, not a wall collision
 }
 
 }  // namespace

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "core/cubic_spline_kernel.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_search.h"
+#include "core/smoothing_kernel.h"
 #include "vortex/mat3.h"
 #include "vortex/velocity_gradient.h"
 #include "vortex/vortex_particle_dynamics.h"
@@ -165,7 +165,7 @@ TEST(BlobInducedVelocity, RejectsBadArguments) {
 struct Lattice {
   FluidParticles fluid;
   NeighbourSearch grid;
-  CubicSplineKernel kernel{kH};
+  SmoothingKernel kernel{kH};
   double extent;  // the last lattice coordinate, m
 
   Lattice(int n, const Mat3& A, const Vec3& b)
@@ -246,7 +246,7 @@ TEST(SphVelocityGradient, SameInABatchAsAlone) {
 
 TEST(SphVelocityGradient, FallsBackToZeroWithoutEnoughSupport) {
   const Mat3 A = randomMatrix(4);
-  const CubicSplineKernel kernel(kH);
+  const SmoothingKernel kernel(kH);
   // Far from the liquid: no neighbours.
   const Lattice lat(6, A, {});
   const std::vector<Vec3> far = {{-0.9, -0.9, -0.9}};

@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "core/cubic_spline_kernel.h"
+#include "core/smoothing_kernel.h"
 
 namespace wake {
 namespace {
@@ -24,7 +24,7 @@ constexpr double kOmegaZ = -6946.32809608592;
 constexpr double kGamma = 1363.90833225549;
 
 TEST(ShedCirculation, PaperEquationsSixAndSevenByHand) {
-  EXPECT_NEAR(CubicSplineKernel(0.5).value(0.2), kKernelValue, 1e-12);
+  EXPECT_NEAR(SmoothingKernel(0.5).value(0.2), kKernelValue, 1e-12);
   const ShedVortex v =
       paperShedVortex(2000.0, {0.0, 1.0, 0.0}, {1.5, 0.0, 0.0}, 0.2, kKernelValue, 0.01, 0.25, 1.0);
   EXPECT_NEAR(v.vorticity.x, 0.0, 1e-12);
