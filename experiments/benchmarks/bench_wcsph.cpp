@@ -1,6 +1,8 @@
 // WCSPH cost per stage (and the CSF surface tension stage) at 10 K, 60 K and 240 K liquid particles
-// (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads. Counters: ms
-// per call and seconds per particle, so "cost per particle stays flat" can be read off directly.
+// (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads; the stages
+// that evaluate the kernel also per kernel shape (kernel 0: cubic spline, 1: Wendland C2).
+// Counters: ms per call and seconds per particle, so "cost per particle stays flat" can be read off
+// directly.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -19,8 +21,11 @@
 
 namespace {
 
-std::unique_ptr<wake::Simulation> makeBlock(long particles, int threads) {
-  return wake::bench::makeRestingBlock(particles, threads);
+// range(0) particles, range(1) threads and, with `per_kernel`, range(2) the kernel shape.
+std::unique_ptr<wake::Simulation> makeBlock(const benchmark::State& st, bool per_kernel) {
+  const bool wendland = per_kernel && st.range(2) == 1;
+  return wake::bench::makeRestingBlock(st.range(0), static_cast<int>(st.range(1)), {},
+                                       wendland ? "wendland_c2" : "cubic_spline");
 }
 
 void report(benchmark::State& st, const wake::Simulation& sim) {
@@ -34,8 +39,8 @@ void report(benchmark::State& st, const wake::Simulation& sim) {
 }
 
 template <class F>
-void runStage(benchmark::State& st, F stage) {
-  auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
+void runStage(benchmark::State& st, F stage, bool per_kernel = false) {
+  auto sim = makeBlock(st, per_kernel);
   for (auto _ : st) stage(sim->state());
   report(st, *sim);
 }
@@ -47,10 +52,10 @@ void BM_BoundaryNeighbours(benchmark::State& st) {
   runStage(st, wake::updateBoundaryNeighbours);
 }
 void BM_Density(benchmark::State& st) {
-  runStage(st, wake::computeSummationDensity);
+  runStage(st, wake::computeSummationDensity, true);
 }
 void BM_Forces(benchmark::State& st) {
-  runStage(st, wake::computePressureViscosityForces);
+  runStage(st, wake::computePressureViscosityForces, true);
 }
 
 // The CSF stage (Eqs. 11-14) on the same block: its colour pass over every particle's
@@ -61,7 +66,7 @@ void BM_SurfaceTension(benchmark::State& st) {
 }
 
 void BM_FullStep(benchmark::State& st) {
-  auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
+  auto sim = makeBlock(st, true);
   for (auto _ : st) sim->step();
   report(st, *sim);
 }
@@ -72,12 +77,19 @@ void sizes(benchmark::internal::Benchmark* b) {
   b->ArgNames({"particles", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+void sizesAndKernels(benchmark::internal::Benchmark* b) {
+  for (long n : {10000L, 60000L, 240000L})
+    for (long t : {1L, 2L})
+      for (long k : {0L, 1L}) b->Args({n, t, k});
+  b->ArgNames({"particles", "threads", "kernel"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 BENCHMARK(BM_NeighbourSearch)->Apply(sizes);
 BENCHMARK(BM_BoundaryNeighbours)->Apply(sizes);
-BENCHMARK(BM_Density)->Apply(sizes);
-BENCHMARK(BM_Forces)->Apply(sizes);
+BENCHMARK(BM_Density)->Apply(sizesAndKernels);
+BENCHMARK(BM_Forces)->Apply(sizesAndKernels);
 BENCHMARK(BM_SurfaceTension)->Apply(sizes);
-BENCHMARK(BM_FullStep)->Apply(sizes);
+BENCHMARK(BM_FullStep)->Apply(sizesAndKernels);
 
 }  // namespace
 

@@ -24,16 +24,12 @@ std::vector<double> wallAxisCoordinates(double lo, double hi, double spacing, in
   return c;
 }
 
-void sampleTankWalls(const Tank& tank, const SphParameters& sph, BoundaryParticles& boundary) {
+void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& boundary) {
   // Wall particles sit half a spacing behind each inner face and continue the liquid's lattice
   // into the wall: the first liquid layer is then one spacing from the first wall layer, which
   // gives rest density there (at half a spacing it would be ~40 % too dense).
   const int layers = tank.wall_layers;
-  // A wall particle stands for one lattice site, as a liquid particle does: the same volume, so
-  // that a liquid particle next to the wall sums rho0 with either kernel (core/sph_parameters.h).
-  const double spacing = sph.spacing;
-  const double lattice_volume =
-      tank.akinci_volumes ? 0.0 : liquidParticleMass(sph) / sph.rest_density;
+  const double lattice_volume = tank.akinci_volumes ? 0.0 : spacing * spacing * spacing;
   auto axis = [&](int a) {
     const int lo = tank.open[2 * a] ? 0 : layers, hi = tank.open[2 * a + 1] ? 0 : layers;
     return wallAxisCoordinates(tank.min[a], tank.max[a], spacing, lo, hi);
@@ -63,7 +59,7 @@ void sampleTankWalls(const Tank& tank, const SphParameters& sph, BoundaryParticl
 
 void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidParticles& fluid) {
   const double s = sph.spacing;
-  const double mass = liquidParticleMass(sph);
+  const double mass = sph.rest_density * s * s * s;
   auto count = [&](int a) {
     return std::max(0, static_cast<int>(std::floor((block.max[a] - block.min[a]) / s + 1e-9)));
   };
@@ -238,7 +234,7 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   WakeState& wake_state = wakeState(*state);
   wake_state.parameters = scene.wake;
   state->resort_interval = scene.resort_interval;
-  sampleTankWalls(scene.tank, scene.sph, state->boundary);
+  sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (int a = 0; a < 3; ++a) {
     constexpr double kOpen = std::numeric_limits<double>::infinity();
     state->tank_interior.min[a] = scene.tank.open[2 * a] ? -kOpen : scene.tank.min[a];

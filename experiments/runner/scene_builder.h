@@ -15,10 +15,8 @@ namespace wake {
 std::vector<double> wallAxisCoordinates(double lo, double hi, double spacing, int outside_lo,
                                         int outside_hi);
 
-// Appends the tank's wall particles (body 0) to `boundary`, on the liquid's lattice (spacing
-// sph.spacing); with wall_volume "lattice" each carries the volume of a liquid particle,
-// liquidParticleMass(sph) / rho0.
-void sampleTankWalls(const Tank& tank, const SphParameters& sph, BoundaryParticles& boundary);
+// Appends the tank's wall particles (body 0) to `boundary`.
+void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& boundary);
 
 // Appends a block's liquid particles with mass rho0 s^3; ids continue from fluid.size().
 void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidParticles& fluid);

@@ -4,7 +4,6 @@ add_library(wake_core STATIC
   pipeline.cpp
   fluid_particles.cpp
   smoothing_kernel.cpp
-  sph_parameters.cpp
   fault_check.cpp
   prescribed_path.cpp
 )

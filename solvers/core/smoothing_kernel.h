@@ -93,8 +93,8 @@ class SmoothingKernel {
 
 // sum_k W(|k| s) s^3 over the points k of a cubic lattice of spacing s (dimensionless): the
 // summation density of a particle inside a lattice of particles of mass rho0 s^3, over rho0.
-// The cubic spline at h = 2 s gives 0.99997; Wendland C2 gives 1.0338 (its larger W(0)), so the
-// scene builder divides the liquid's mass by this sum to start the lattice at rest density.
+// The cubic spline at h = 2 s gives 0.99997; Wendland C2 gives 1.0338 (its larger W(0)), whose
+// excess the summation density takes off (sph/summation_density.h).
 double latticeDensitySum(const SmoothingKernel& kernel, double spacing);
 
 }  // namespace wake

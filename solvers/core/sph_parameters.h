@@ -29,8 +29,8 @@ struct SphParameters {
   bool clamp_negative_pressure = true;     // p = max(p, 0): no tensile pull at the free surface
   double support_radius = 0.1;             // h, m: the kernel is zero at r >= h
   double spacing = 0.05;                   // initial particle spacing, m (h/2 gives ~33 neighbours)
-  // W's shape (core/smoothing_kernel.h); the liquid's particle mass is rho0 s^3 divided by the
-  // kernel's lattice sum, so the start lattice is at rest density with either shape.
+  // W's shape (core/smoothing_kernel.h); with Wendland C2 the summation density takes off the
+  // excess of the kernel's lattice sum (sph/summation_density.h).
   KernelShape kernel_shape = KernelShape::kCubicSpline;
   double dynamic_viscosity = 1.0;  // mu, Pa s: only used in the Reynolds number (Eq. 4)
   // false: the artificial viscosity acts on the SPH part of the velocity, v - u', so the wake's
@@ -39,12 +39,6 @@ struct SphParameters {
   bool viscosity_on_induced = false;
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
 };
-
-// The mass of one liquid particle of the start lattice (and of an inflow layer), kg: rho0 s^3
-// divided by the kernel's lattice sum (core/smoothing_kernel.h), so that a particle inside the
-// lattice sums exactly rho0 (the sum is 0.99997 for the cubic spline at h = 2 s, 1.0338 for
-// Wendland C2).
-double liquidParticleMass(const SphParameters& sph);
 
 struct TimeStepParameters {
   bool adaptive = true;        // false: fixed dt, and a violated bound stops the run

@@ -15,7 +15,7 @@ void computeBoundaryFillScales(SimulationState& state,
   BoundaryParticles& b = state.boundary;
   const SmoothingKernel& W = state.kernel;
   const double s = state.sph.spacing, h = W.supportRadius();
-  const double rho0 = state.sph.rest_density, mass = liquidParticleMass(state.sph);
+  const double rho0 = state.sph.rest_density, mass = rho0 * s * s * s;
   b.fill_scale.assign(b.size(), 0.0);
   const auto n = static_cast<std::ptrdiff_t>(b.size());
 #pragma omp parallel for schedule(dynamic, 64)

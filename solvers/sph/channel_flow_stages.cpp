@@ -24,7 +24,7 @@ void exchangeChannelLiquid(SimulationState& state) {
   ChannelFlow& c = *state.channel;
   FluidParticles& f = state.fluid;
   const double s = state.sph.spacing;
-  const double mass = liquidParticleMass(state.sph);
+  const double mass = state.sph.rest_density * s * s * s;
   c.newest_layer_x += c.speed * state.dt;
   // A new layer goes one spacing upstream of the newest once that spacing has opened up.
   while (c.newest_layer_x - s >= c.inflow_x + 0.5 * s - 1e-12) {

@@ -4,10 +4,19 @@
 
 namespace wake {
 
+double selfDensityExcess(const SphParameters& sph) {
+  if (sph.kernel_shape != KernelShape::kWendlandC2) return 0.0;
+  const double s = sph.spacing;
+  const SmoothingKernel W(sph.support_radius, sph.kernel_shape);
+  return (latticeDensitySum(W, s) - 1.0) / (s * s * s);
+}
+
 void computeSummationDensity(SimulationState& state) {
   FluidParticles& f = state.fluid;
   const BoundaryParticles& b = state.boundary;
   const SmoothingKernel& W = state.kernel;
+  // A few hundred kernel evaluations, against the liquid's millions below.
+  const double excess = selfDensityExcess(state.sph);
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -17,7 +26,7 @@ void computeSummationDensity(SimulationState& state) {
       rho += f.mass[j] * W.value(norm(xi - f.position[j]));
     for (std::uint32_t k : state.boundary_neighbours.of(i))
       rho += b.psi[k] * W.value(norm(xi - b.position[k]));
-    f.density[i] = rho;
+    f.density[i] = rho - excess * f.mass[i];
   }
 }
 

@@ -71,11 +71,11 @@ TEST(GhostBoundaryPressure, RestLatticeGivesRestDensityOnTheFloor) {
     }
 }
 
-// The liquid's particle mass is rho0 s^3 over the kernel's lattice sum (core/sph_parameters.h),
-// so a liquid particle whose support lies inside the start lattice sums rho0 to round-off with
-// either kernel. Without the division, Wendland C2 (whose sum at h = 2 s is 1.0338) would start
-// 3.4 % compressed: a Tait pressure of 0.04 rho0 c^2 (34 kPa at c = 30 m/s, seven times the
-// hydrostatic pressure at the floor of this 0.5 m tank) that would first blow the tank apart.
+// A liquid particle whose support lies inside the start lattice (mass rho0 s^3, walls of volume
+// s^3 continuing it) reads the kernel's lattice sum: 0.99997 rho0 with the cubic spline, and rho0
+// with Wendland C2, whose excess (1.0338) the summation takes off (sph/summation_density.h).
+// Without it Wendland would start 3.4 % compressed: a Tait pressure of 0.04 rho0 c^2 (34 kPa at
+// c = 30 m/s, seven times the hydrostatic pressure at the floor of this 0.5 m tank).
 TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
   for (const char* kernel : {"cubic_spline", "wendland_c2"}) {
     nlohmann::json doc = restingTank("ghost", 0.0);
@@ -88,6 +88,12 @@ TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
     computeSummationDensity(*state);
     const FluidParticles& f = state->fluid;
     const double h = scene.sph.support_radius, rho0 = scene.sph.rest_density;
+    const bool wendland = scene.sph.kernel_shape == KernelShape::kWendlandC2;
+    const double expected =
+        wendland ? rho0 : rho0 * latticeDensitySum(state->kernel, scene.sph.spacing);
+    if (!wendland) {
+      EXPECT_NEAR(expected / rho0, 0.99997, 1e-5);
+    }
     double top = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) top = std::max(top, f.position[i].z);
     int checked = 0;
@@ -96,7 +102,7 @@ TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
       const bool inside =
           x.x > h && x.x < 0.6 - h && x.y > h && x.y < 0.6 - h && x.z > h && x.z < top - h;
       if (!inside) continue;
-      ASSERT_NEAR(f.density[i], rho0, 1e-12 * rho0) << kernel << ", particle " << i;
+      ASSERT_NEAR(f.density[i], expected, 1e-12 * rho0) << kernel << ", particle " << i;
       ++checked;
     }
     EXPECT_GT(checked, 1000) << kernel;
@@ -107,9 +113,7 @@ TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
 // kappa_b = rho0 / F_b in closed form. A floor particle (wall lattice continues the liquid's,
 // h = 2 s) sees the first liquid layer at height s: 9 lattice points within h, at r = s, sqrt(2) s
 // (4 of them) and sqrt(3) s (4), W = sigma (1/4, 2 (1 - 1/sqrt 2)^3, 2 (1 - sqrt 3/2)^3),
-// sigma = 1 / (pi s^3): with particle mass rho0 s^3, kappa = pi / (1/4 + 8 (1 - 1/sqrt 2)^3 +
-// 8 (1 - sqrt 3/2)^3) = 6.6807; the mass is rho0 s^3 / L (L = 0.99997, the kernel's lattice sum,
-// tested in core/smoothing_kernel_test.cpp), so kappa is that times L.
+// sigma = 1 / (pi s^3): kappa = pi / (1/4 + 8 (1 - 1/sqrt 2)^3 + 8 (1 - sqrt 3/2)^3) = 6.6807.
 // A particle on the floor's edge with a side wall reaches three points (r = sqrt 2 s, sqrt 3 s
 // twice): F_b = 0.019 rho0 < kMinimumFill rho0, so it carries no ghost pressure.
 TEST(GhostBoundaryPressure, FillScaleOfFaceAndEdgeParticlesInClosedForm) {
@@ -118,8 +122,7 @@ TEST(GhostBoundaryPressure, FillScaleOfFaceAndEdgeParticlesInClosedForm) {
   const BoundaryParticles& b = state->boundary;
   const double s = scene.sph.spacing, pi = std::acos(-1.0);
   const double a = 1.0 - 1.0 / std::sqrt(2.0), c = 1.0 - 0.5 * std::sqrt(3.0);
-  const double mass_ratio = scene.sph.rest_density * s * s * s / liquidParticleMass(scene.sph);
-  const double face_exact = mass_ratio * pi / (0.25 + 8.0 * a * a * a + 8.0 * c * c * c);
+  const double face_exact = pi / (0.25 + 8.0 * a * a * a + 8.0 * c * c * c);
   int faces = 0, edges = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const Vec3 x = b.position[k];

@@ -142,12 +142,26 @@ std::vector<double> oraclePsi(const BoundaryParticles& b, double rho0, double h,
   return psi;
 }
 
-// Akinci 2012 Eq. 6: rho_i = sum_j m_j W_ij + sum_b Psi_b W_ib, all pairs.
+// (L - 1) / s^3, L = sum_k W(|k| s) s^3 over the lattice points k within h: the self-density
+// correction of sph/summation_density.h for Wendland C2 (0 for the spline).
+double oracleSelfExcess(double h, double s, KernelShape shape) {
+  if (shape != KernelShape::kWendlandC2) return 0.0;
+  double sum = 0.0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = -3; k <= 3; ++k) sum += oracleW(s * std::sqrt(i * i + j * j + k * k), h, shape);
+  return (sum * s * s * s - 1.0) / (s * s * s);
+}
+
+// Akinci 2012 Eq. 6: rho_i = sum_j m_j W_ij + sum_b Psi_b W_ib, all pairs, less the self-density
+// correction m_i (L - 1) / s^3 with Wendland C2.
 std::vector<double> oracleDensity(const FluidParticles& f, const std::vector<double>& mass,
                                   const BoundaryParticles& b, const std::vector<double>& psi,
                                   double h, KernelShape shape) {
   std::vector<double> rho(f.size(), 0.0);
+  const double excess = oracleSelfExcess(h, kSpacing, shape);
   for (std::size_t i = 0; i < f.size(); ++i) {
+    rho[i] = -excess * mass[i];
     for (std::size_t j = 0; j < f.size(); ++j)
       rho[i] += mass[j] * oracleW(norm(f.position[i] - f.position[j]), h, shape);
     for (std::size_t k = 0; k < b.size(); ++k)

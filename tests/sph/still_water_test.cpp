@@ -83,12 +83,12 @@ TEST(StillWater, InviscidTankKeepsItsEnergy) {
   EXPECT_LT(settled.energy_spread, 1.0);
 
   // The same settled start with the Wendland C2 kernel (discretisation.kernel; no pairing
-  // instability, core/smoothing_kernel.h): the settling releases 0.17 J instead of 1.65 J and the
+  // instability, core/smoothing_kernel.h): the settling releases 0.16 J instead of 1.65 J and the
   // inviscid tank stays still. Measured over 10 s (docs/robustness.md "Still water"): max speed
-  // after 1 s 0.081 m/s, every step (per second 0.081 0.057 0.055 0.044 0.038 0.039 0.034 0.041
-  // 0.036 0.028), energy spread 0.0001 J, kinetic energy 0.0021 J at 10 s; the cubic spline's
-  // 0.204 m/s and 0.044 J. Bounds: issue 16's 0.1 m/s, and a quarter of the cubic spline's
-  // settled kinetic energy.
+  // after 1 s 0.051 m/s, every step (per second 0.055 0.051 0.046 0.041 0.045 0.037 0.038 0.038
+  // 0.041 0.037 0.026), energy spread < 0.0001 J, kinetic energy 0.0023 J at 10 s; the cubic
+  // spline's 0.204 m/s and 0.044 J. Bounds: issue 16's 0.1 m/s, and a quarter of the cubic
+  // spline's settled kinetic energy.
   const RestingRun wendland = restingTank(0.0, 3.0, 3.0, "wendland_c2");
   RecordProperty("max_speed_after_1s_wendland", std::to_string(wendland.max_speed_after_1s));
   RecordProperty("final_kinetic_wendland", std::to_string(wendland.final_kinetic));

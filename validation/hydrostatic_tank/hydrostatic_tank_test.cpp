@@ -2,12 +2,21 @@
 // and averaged over the second half of the run, in every layer below the top two. The depth of a
 // layer is that of the liquid resting on it, (mass above) / (rho0 A): statics in its plainest
 // form (the pressure carries the weight above), and independent of where the jittering top
-// particles happen to be.
+// particles happen to be. Run with both kernels (discretisation.kernel).
+// Wendland C2 (h = 2 s) leaves the layers' pressures alternating about the exact answer, most at
+// the floor and fading upwards (2026-12-18: 0.938 1.070 0.965 1.052 0.979 1.041 ... 1.004 1.024
+// in layers 0-13): the symmetric pressure gradient reaches only the layers l +- 1 within h, so an
+// odd-even pattern carries no net force; with the spline it stays within the 5 %. Wendland's
+// bounds: each layer within 10 %, and the mean of each two adjacent layers within 2.5 % (measured
+// at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+
+#include <fstream>
+#include <string>
 
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
@@ -17,8 +26,13 @@
 namespace wake {
 namespace {
 
-TEST(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
-  SceneConfig scene = loadSceneFile(test::scenePath("hydrostatic_quick"));
+class HydrostaticTank : public testing::TestWithParam<const char*> {};
+
+TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
+  std::ifstream in(test::scenePath("hydrostatic_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["discretisation"]["kernel"] = GetParam();
+  const SceneConfig scene = parseScene(doc, test::scenePath("hydrostatic_quick"));
   const double s = scene.sph.spacing, rho0 = scene.sph.rest_density, g = -scene.sph.gravity.z;
   const LiquidBlock block = scene.liquid_blocks.at(0);
   const double area = (block.max.x - block.min.x) * (block.max.y - block.min.y);
@@ -30,12 +44,15 @@ TEST(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   for (std::size_t i = 0; i < f.size(); ++i)
     layer_of_id[f.id[i]] = static_cast<int>(std::lround((f.position[i].z - block.min.z) / s - 0.5));
   const int layers = *std::max_element(layer_of_id.begin(), layer_of_id.end()) + 1;
-  std::vector<double> count(layers, 0.0), depth(layers, 0.0);
-  for (int l : layer_of_id) count[l] += 1.0;
-  double above = 0.0;  // particles in the layers above, plus half of this one
+  std::vector<double> count(layers, 0.0), mass(layers, 0.0), depth(layers, 0.0);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    count[layer_of_id[f.id[i]]] += 1.0;
+    mass[layer_of_id[f.id[i]]] += f.mass[i];
+  }
+  double above = 0.0;  // kg in the layers above, plus half of this one
   for (int l = layers - 1; l >= 0; --l) {
-    depth[l] = (above + 0.5 * count[l]) * s * s * s / area;
-    above += count[l];
+    depth[l] = (above + 0.5 * mass[l]) / (rho0 * area);
+    above += mass[l];
   }
 
   std::vector<double> ratio_sum(layers, 0.0);
@@ -50,13 +67,24 @@ TEST(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
     ++samples;
   }
   ASSERT_GT(samples, 10);
+  const bool wendland = scene.sph.kernel_shape == KernelShape::kWendlandC2;
   for (int l = 0; l < layers - 2; ++l) {
     const double ratio = ratio_sum[l] / samples;
     RecordProperty("layer_" + std::to_string(l), std::to_string(ratio));
-    std::printf("layer %2d: p / (rho0 g depth) = %.4f\n", l, ratio);
-    EXPECT_NEAR(ratio, 1.0, 0.05) << "layer " << l << " (0 = bottom) of " << layers;
+    std::printf("%s, layer %2d: p / (rho0 g depth) = %.4f\n", GetParam(), l, ratio);
+    EXPECT_NEAR(ratio, 1.0, wendland ? 0.10 : 0.05)
+        << "layer " << l << " (0 = bottom) of " << layers;
+    if (wendland && l + 1 < layers - 2) {
+      const double pair = 0.5 * (ratio + ratio_sum[l + 1] / samples);
+      EXPECT_NEAR(pair, 1.0, 0.025) << "layers " << l << ", " << l + 1;
+    }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, HydrostaticTank, testing::Values("cubic_spline", "wendland_c2"),
+                         [](const testing::TestParamInfo<const char*>& kernel) {
+                           return std::string(kernel.param);
+                         });
 
 }  // namespace
 }  // namespace wake
