@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
@@ -38,37 +39,54 @@ nlohmann::json restingTank(const std::string& boundary_pressure, double alpha) {
   return doc;
 }
 
-// A liquid block of rest density on the tank's own lattice, filling the tank's floor: the ghost
-// density of a floor particle sums the same lattice that kappa_b was made from, so it is rho0
-// to round-off wherever the block covers the particle's whole support.
-TEST(GhostBoundaryPressure, RestLatticeGivesRestDensityOnTheFloor) {
+// The resting tank's liquid on the tank's own lattice at rest density (not compressed), with the
+// given kernel, its neighbour lists built.
+struct RestLattice {
+  SceneConfig scene;
+  std::unique_ptr<SimulationState> state;
+};
+RestLattice restLattice(const char* kernel) {
   nlohmann::json doc = restingTank("ghost", 0.0);
   doc["liquid_blocks"][0]["hydrostatic"] = false;
-  const SceneConfig scene = parseScene(doc, "<resting tank>");
-  auto state = buildInitialState(scene);
-  updateFluidNeighbours(*state);
-  updateBoundaryNeighbours(*state);
-  computeBoundaryPressure(*state);
-  const BoundaryParticles& b = state->boundary;
-  const double h = scene.sph.support_radius, rho0 = scene.sph.rest_density;
-  int checked = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    const Vec3 x = b.position[k];
-    const bool floor_face = x.z < 0.0 && x.z > -scene.sph.spacing;
-    const bool inland = x.x > h && x.x < 0.6 - h && x.y > h && x.y < 0.6 - h;
-    if (!floor_face || !inland) continue;
-    EXPECT_NEAR(b.density[k], rho0, 1e-12 * rho0) << "slot " << k;
-    EXPECT_NEAR(b.pressure[k], 0.0,
-                1e-9 * rho0 * scene.sph.speed_of_sound * scene.sph.speed_of_sound)
-        << "slot " << k;
-    ++checked;
-  }
-  EXPECT_GT(checked, 100);
-  // Second-layer wall particles: no resting liquid reaches them, so no ghost pressure.
-  for (std::size_t k = 0; k < b.size(); ++k)
-    if (b.position[k].z < -scene.sph.spacing) {
-      ASSERT_EQ(b.fill_scale[k], 0.0) << "slot " << k;
+  doc["discretisation"]["kernel"] = kernel;
+  RestLattice r{parseScene(doc, "<resting tank>"), nullptr};
+  r.state = buildInitialState(r.scene);
+  updateFluidNeighbours(*r.state);
+  updateBoundaryNeighbours(*r.state);
+  return r;
+}
+
+// A liquid block of rest density on the tank's own lattice, filling the tank's floor: the ghost
+// density of a floor particle sums the same lattice that kappa_b was made from, so it is rho0
+// to round-off wherever the block covers the particle's whole support, with either kernel.
+TEST(GhostBoundaryPressure, RestLatticeGivesRestDensityOnTheFloor) {
+  for (const char* kernel : {"cubic_spline", "wendland_c2"}) {
+    SCOPED_TRACE(kernel);
+    const RestLattice lattice = restLattice(kernel);
+    const SceneConfig& scene = lattice.scene;
+    SimulationState& state = *lattice.state;
+    computeBoundaryPressure(state);
+    const BoundaryParticles& b = state.boundary;
+    const double h = scene.sph.support_radius, rho0 = scene.sph.rest_density;
+    int checked = 0;
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Vec3 x = b.position[k];
+      const bool floor_face = x.z < 0.0 && x.z > -scene.sph.spacing;
+      const bool inland = x.x > h && x.x < 0.6 - h && x.y > h && x.y < 0.6 - h;
+      if (!floor_face || !inland) continue;
+      EXPECT_NEAR(b.density[k], rho0, 1e-12 * rho0) << "slot " << k;
+      EXPECT_NEAR(b.pressure[k], 0.0,
+                  1e-9 * rho0 * scene.sph.speed_of_sound * scene.sph.speed_of_sound)
+          << "slot " << k;
+      ++checked;
     }
+    EXPECT_GT(checked, 100);
+    // Second-layer wall particles: no resting liquid reaches them, so no ghost pressure.
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if (b.position[k].z < -scene.sph.spacing) {
+        ASSERT_EQ(b.fill_scale[k], 0.0) << "slot " << k;
+      }
+  }
 }
 
 // A liquid particle whose support lies inside the start lattice (mass rho0 s^3, walls of volume
@@ -78,13 +96,9 @@ TEST(GhostBoundaryPressure, RestLatticeGivesRestDensityOnTheFloor) {
 // c = 30 m/s, seven times the hydrostatic pressure at the floor of this 0.5 m tank).
 TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
   for (const char* kernel : {"cubic_spline", "wendland_c2"}) {
-    nlohmann::json doc = restingTank("ghost", 0.0);
-    doc["liquid_blocks"][0]["hydrostatic"] = false;
-    doc["discretisation"]["kernel"] = kernel;
-    const SceneConfig scene = parseScene(doc, "<resting tank>");
-    auto state = buildInitialState(scene);
-    updateFluidNeighbours(*state);
-    updateBoundaryNeighbours(*state);
+    const RestLattice lattice = restLattice(kernel);
+    const SceneConfig& scene = lattice.scene;
+    const std::unique_ptr<SimulationState>& state = lattice.state;
     computeSummationDensity(*state);
     const FluidParticles& f = state->fluid;
     const double h = scene.sph.support_radius, rho0 = scene.sph.rest_density;
