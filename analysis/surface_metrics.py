@@ -26,17 +26,9 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial import cKDTree
 
-from analysis.wake_metrics import cubic_spline_grad_factor, in_box
+from analysis import sph_kernels
+from analysis.wake_metrics import in_box
 from analysis.wake_results import read_run
-
-
-def cubic_spline(r: np.ndarray, h: float) -> np.ndarray:
-    """W(r) of the 3-D cubic spline with support h (the solver's kernel), 1/m^3."""
-    q = np.asarray(r, float) / h
-    sigma = 8.0 / (math.pi * h**3)
-    inner = sigma * (6.0 * q**3 - 6.0 * q**2 + 1.0)
-    outer = 2.0 * sigma * np.clip(1.0 - q, 0.0, None) ** 3
-    return np.where(q <= 0.5, inner, np.where(q < 1.0, outer, 0.0))
 
 
 def _pairs(x: np.ndarray, h: float):
@@ -47,36 +39,37 @@ def _pairs(x: np.ndarray, h: float):
     return i, j, x[i] - x[j]
 
 
-def colour_field(x: np.ndarray, volume: np.ndarray, h: float):
+def colour_field(x: np.ndarray, volume: np.ndarray, h: float, kernel: str = "cubic_spline"):
     """c (N,) and grad c (N, 3) in 1/m; the self term adds V_i W(0) to c and nothing to grad c."""
     i, j, xij = _pairs(x, h)
     r = np.linalg.norm(xij, axis=1)
-    c = volume * cubic_spline(np.zeros(1), h)[0]
-    c = c + np.bincount(i, weights=volume[j] * cubic_spline(r, h), minlength=len(x))
-    gw = xij * cubic_spline_grad_factor(r, h)[:, None] * volume[j][:, None]
+    c = volume * sph_kernels.value(np.zeros(1), h, kernel)[0]
+    c = c + np.bincount(i, weights=volume[j] * sph_kernels.value(r, h, kernel), minlength=len(x))
+    gw = xij * sph_kernels.grad_factor(r, h, kernel)[:, None] * volume[j][:, None]
     grad = np.stack([np.bincount(i, weights=gw[:, a], minlength=len(x)) for a in range(3)], axis=1)
     return c, grad
 
 
-def surface_curvature(x, volume, h, threshold=None, max_curvature=None):
+def surface_curvature(x, volume, h, threshold=None, max_curvature=None, kernel="cubic_spline"):
     """Surface flags (N,) bool, unit normals (N, 3) (0 off the surface) and kappa (N,) 1/m (0 off).
 
     x (N, 3) m, volume (N,) m^3, h the support radius; threshold l0 and max_curvature as the
     scene's surface_tension section: None or 0 (what a run records for "default") give 0.5/h and
-    4/h, as SurfaceTensionParameters::thresholdFor / maxCurvatureFor.
+    4/h, as SurfaceTensionParameters::thresholdFor / maxCurvatureFor; kernel the run's
+    (analysis/sph_kernels.py).
     """
     x = np.asarray(x, float)
     volume = np.broadcast_to(np.asarray(volume, float), (len(x),))
     l0 = threshold if threshold else 0.5 / h
     kmax = max_curvature if max_curvature else 4.0 / h
-    _, grad = colour_field(x, volume, h)
+    _, grad = colour_field(x, volume, h, kernel)
     g = np.linalg.norm(grad, axis=1)
     on = g > l0
     n = np.where(on[:, None], grad / np.where(on, g, 1.0)[:, None], 0.0)
     i, j, xij = _pairs(x, h)
     keep = on[i] & on[j]  # only surface particles need kappa; only B neighbours enter the sums
     i, j, xij = i[keep], j[keep], xij[keep]
-    gw = xij * (cubic_spline_grad_factor(np.linalg.norm(xij, axis=1), h) * volume[j])[:, None]
+    gw = xij * (sph_kernels.grad_factor(np.linalg.norm(xij, axis=1), h, kernel) * volume[j])[:, None]
     num = np.einsum("ij,ij->i", n[i] - n[j], gw)
     tangential = xij - n[i] * np.einsum("ij,ij->i", xij, n[i])[:, None]
     den = np.einsum("ij,ij->i", tangential, gw)
@@ -110,7 +103,7 @@ def surface_stats(frame: dict, params: dict, region=None) -> dict:
     st = params.get("surface_tension", {})
     x = np.asarray(frame["positions"], float)
     on, _, kappa = surface_curvature(x, frame_volumes(frame, params), h, st.get("threshold"),
-                                     st.get("max_curvature"))
+                                     st.get("max_curvature"), sph_kernels.kernel_of(params))
     sel = on if region is None else on & in_box(x, *region)
     k = np.abs(kappa[sel])
     return {

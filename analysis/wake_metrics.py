@@ -14,30 +14,22 @@ from __future__ import annotations
 
 import argparse
 import csv
-import math
 from pathlib import Path
 
 import numpy as np
 from scipy.spatial import cKDTree
 
+from analysis import sph_kernels
 from analysis.wake_results import read_run
 
 
-def cubic_spline_grad_factor(r: np.ndarray, h: float) -> np.ndarray:
-    """dW/dr / r of the 3-D cubic spline with support h (the solver's kernel)."""
-    q = r / h
-    sigma = 8.0 / (math.pi * h**3)
-    near = sigma / h**2 * (18.0 * q - 12.0)
-    far = -6.0 * sigma / h**2 * (1.0 - q) ** 2 / np.maximum(q, 1e-12)
-    return np.where(q <= 0.5, near, np.where(q < 1.0, far, 0.0))
-
-
-def velocity_gradient(x, v, volume, h):
-    """Corrected SPH velocity gradient G_i[a, b] = d v_a / d x_b, shape (N, 3, 3)."""
+def velocity_gradient(x, v, volume, h, kernel="cubic_spline"):
+    """Corrected SPH velocity gradient G_i[a, b] = d v_a / d x_b, shape (N, 3, 3), with the run's
+    kernel (analysis/sph_kernels.py)."""
     pairs = cKDTree(x).query_pairs(h, output_type="ndarray")
     i, j = np.concatenate([pairs[:, 0], pairs[:, 1]]), np.concatenate([pairs[:, 1], pairs[:, 0]])
     xij = x[i] - x[j]
-    grad = xij * cubic_spline_grad_factor(np.linalg.norm(xij, axis=1), h)[:, None]  # grad_i W_ij
+    grad = xij * sph_kernels.grad_factor(np.linalg.norm(xij, axis=1), h, kernel)[:, None]  # grad_i W_ij
     vol = volume[j][:, None, None]
     g = np.zeros((len(x), 3, 3))
     m = np.zeros((len(x), 3, 3))
@@ -50,9 +42,9 @@ def velocity_gradient(x, v, volume, h):
     return np.einsum("nab,nbc->nac", g, np.linalg.inv(m))
 
 
-def vorticity(x, v, volume, h):
+def vorticity(x, v, volume, h, kernel="cubic_spline"):
     """omega = curl v, shape (N, 3), 1/s."""
-    g = velocity_gradient(x, v, volume, h)
+    g = velocity_gradient(x, v, volume, h, kernel)
     return np.stack([g[:, 2, 1] - g[:, 1, 2], g[:, 0, 2] - g[:, 2, 0], g[:, 1, 0] - g[:, 0, 1]], axis=1)
 
 
@@ -75,10 +67,10 @@ def ring_coherence(x, omega, axis_point, axis_dir, r_min, r_max):
     return float(abs(np.einsum("ij,ij->i", omega[sel], e_theta).sum()) / total) if total > 0 else float("nan")
 
 
-def frame_metrics(frame, h, rest_density, mass, box, axis_point, axis_dir, annulus):
+def frame_metrics(frame, h, rest_density, mass, box, axis_point, axis_dir, annulus, kernel="cubic_spline"):
     x, v = frame["positions"], frame["velocities"]
     volume = mass / frame["density"]
-    omega = vorticity(x, v, volume, h)
+    omega = vorticity(x, v, volume, h, kernel)
     sel = in_box(x, *box)
     w = np.linalg.norm(omega[sel], axis=1)
     return {
@@ -103,8 +95,9 @@ def main(argv=None):
     h = run.parameters["discretisation"]["support_radius"]
     s = run.parameters["discretisation"]["spacing"]
     rho0 = run.parameters["fluid"]["rest_density"]
+    kernel = sph_kernels.kernel_of(run.parameters)
     rows = [frame_metrics(run.frame(k), h, rho0, rho0 * s**3, (a.box[:3], a.box[3:]), a.axis_point,
-                          a.axis_dir, a.annulus) for k in range(len(run.frame_names))]
+                          a.axis_dir, a.annulus, kernel) for k in range(len(run.frame_names))]
     with open(a.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()

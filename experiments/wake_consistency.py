@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import sph_kernels
 from analysis.surface_metrics import frame_volumes
 from analysis.wake_metrics import velocity_gradient
 from experiments.matrix.sweep import set_dotted
@@ -45,9 +46,9 @@ def apply_overrides(doc: dict, overrides) -> dict:
     return doc
 
 
-def divergence(x, u, volume, h):
-    """div u at each of x (1/s): the trace of the corrected SPH gradient."""
-    return np.trace(velocity_gradient(x, u, volume, h), axis1=1, axis2=2)
+def divergence(x, u, volume, h, kernel="cubic_spline"):
+    """div u at each of x (1/s): the trace of the corrected SPH gradient with the run's kernel."""
+    return np.trace(velocity_gradient(x, u, volume, h, kernel), axis1=1, axis2=2)
 
 
 def split_statistics(samples: np.ndarray, speed: float):
@@ -94,7 +95,7 @@ def measure(wake, doc: dict, variant: str, end: float, threads: int) -> dict:
             inside = np.all((x > lo) & (x < hi), axis=1)
             volume = frame_volumes({"positions": x, "density": np.asarray(sim.density)}, doc)
             xi = x[inside]
-            d = divergence(xi, u[inside], volume[inside], h)
+            d = divergence(xi, u[inside], volume[inside], h, sph_kernels.kernel_of(doc))
             interior = (xi[:, 2] > h) & (xi[:, 2] < depth - h)
             face = np.minimum(xi[:, 1] - lo[1], hi[1] - xi[:, 1]) < h
             div_in += list(d[interior & ~face])

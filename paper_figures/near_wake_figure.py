@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import sph_kernels
 from analysis.figures import save_figure
 from analysis.near_wake import body_of
 from analysis.surface_metrics import frame_volumes
@@ -82,7 +83,7 @@ def panel(run, index: int) -> dict:
     xb, vb = x[box], v[box]
     volume = frame_volumes(fr, run.parameters)[box]
     slab = np.abs(xb[:, 2] - body.depth) <= s
-    omega = vorticity(xb, vb, volume, h)[:, 2]
+    omega = vorticity(xb, vb, volume, h, sph_kernels.kernel_of(run.parameters))[:, 2]
     origin = centre[:2] + e[:2] * (X_RANGE[0] * D) - lateral[:2] * (Y_HALF * D)
     # Columns two spacings wide: at one, the lattice leaves columns whose top particle sits a
     # layer down, speckling the map with false dips.

@@ -23,7 +23,8 @@ from scipy.spatial import cKDTree
 from skimage.measure import marching_cubes
 
 from analysis.figures import save_figure
-from analysis.surface_metrics import cubic_spline, frame_volumes
+from analysis import sph_kernels
+from analysis.surface_metrics import frame_volumes
 from analysis.wake_metrics import vorticity
 from analysis.wake_results import read_run
 
@@ -72,8 +73,9 @@ def frame_times(run) -> np.ndarray:
         return np.array([float(f["frames"][n].attrs["time"]) for n in run.frame_names])
 
 
-def splat(points, weights, h, lo, cell, shape) -> np.ndarray:
-    """sum_j weights_j W(|g - x_j|) at the nodes g = lo + cell * index of a grid of `shape`."""
+def splat(points, weights, h, lo, cell, shape, kernel="cubic_spline") -> np.ndarray:
+    """sum_j weights_j W(|g - x_j|) at the nodes g = lo + cell * index of a grid of `shape`
+    (W: analysis/sph_kernels.py)."""
     points = np.asarray(points, float)
     grid = np.zeros(int(np.prod(shape)))
     base = np.floor((points - lo) / cell).astype(np.int64)
@@ -90,7 +92,8 @@ def splat(points, weights, h, lo, cell, shape) -> np.ndarray:
                 r = np.linalg.norm(lo + node * cell - points, axis=1)
                 ok = ok_xy & (iz >= 0) & (iz < shape[2]) & (r < h)
                 flat = np.ravel_multi_index(node[ok].T, tuple(shape))
-                grid += np.bincount(flat, weights=weights[ok] * cubic_spline(r[ok], h), minlength=grid.size)
+                grid += np.bincount(flat, weights=weights[ok] * sph_kernels.value(r[ok], h, kernel),
+                                    minlength=grid.size)
     return grid.reshape(tuple(shape))
 
 
@@ -100,15 +103,16 @@ def _grid_over(points, pad, cell):
     return lo, shape
 
 
-def liquid_surface(x, volume, h, cell, level=0.5):
-    """Triangles (verts (V, 3) m, faces (F, 3)) of the colour field's level set c = `level`.
+def liquid_surface(x, volume, h, cell, level=0.5, kernel="cubic_spline"):
+    """Triangles (verts (V, 3) m, faces (F, 3)) of the colour field's level set c = `level`, the
+    colour field summed with the run's kernel.
 
     The grid reaches h + 2 cells beyond the particles, where c = 0, so the surface is closed;
     faces are wound so that their normals point out of the liquid.
     """
     x = np.asarray(x, float)
     lo, shape = _grid_over(x, h + 2 * cell, cell)
-    c = splat(x, np.broadcast_to(np.asarray(volume, float), (len(x),)), h, lo, cell, shape)
+    c = splat(x, np.broadcast_to(np.asarray(volume, float), (len(x),)), h, lo, cell, shape, kernel)
     verts, faces, _, _ = marching_cubes(c, level, spacing=(cell, cell, cell))
     return verts + lo, np.ascontiguousarray(faces[:, ::-1])  # skimage winds them inward
 
@@ -202,9 +206,10 @@ def prepare(run, index, cell_spacings=0.75, box=None, with_vorticity=False):
     keep = np.all((x >= lo) & (x <= hi), axis=1)
     x, speed = x[keep], np.linalg.norm(np.asarray(fr["velocities"], float)[keep], axis=1)
     volume = frame_volumes(fr, run.parameters)[keep]
-    omega = (np.linalg.norm(vorticity(x, np.asarray(fr["velocities"], float)[keep], volume, h), axis=1)
+    kernel = sph_kernels.kernel_of(run.parameters)
+    omega = (np.linalg.norm(vorticity(x, np.asarray(fr["velocities"], float)[keep], volume, h, kernel), axis=1)
              if with_vorticity else None)
-    verts, faces = liquid_surface(x, volume, h, cell_spacings * s)
+    verts, faces = liquid_surface(x, volume, h, cell_spacings * s, kernel=kernel)
     # Speed at each vertex: mean of the nearest particles (surface particles, the vertices lie
     # about half a spacing outside the outer layer).
     near = cKDTree(x).query(verts, k=min(6, len(x)))[1]

@@ -1,6 +1,6 @@
 // WCSPH cost per stage (and the CSF surface tension stage) at 10 K, 60 K and 240 K liquid particles
-// (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads; the stages
-// that evaluate the kernel also per kernel shape (kernel 0: cubic spline, 1: Wendland C2).
+// (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads; density,
+// forces and the full step also per kernel shape (kernel 0: cubic spline, 1: Wendland C2).
 // Counters: ms per call and seconds per particle, so "cost per particle stays flat" can be read off
 // directly.
 #include <benchmark/benchmark.h>

@@ -40,7 +40,7 @@ class SmoothingKernel {
     const double q = r * inv_h_;
     const double t = 1.0 - q;
     if (wendland_) {
-      const double s = q < 1.0 ? t : 0.0;
+      const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
       return sigma_ * (s * s) * (s * s) * (1.0 + 4.0 * q);
     }
     const double inner = sigma_ * (6.0 * q * q * (q - 1.0) + 1.0);
@@ -57,7 +57,7 @@ class SmoothingKernel {
     const double scale = sigma_ * inv_h_ * inv_h_;
     const double t = 1.0 - q;
     if (wendland_) {
-      const double s = q < 1.0 ? t : 0.0;
+      const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
       return -20.0 * scale * s * s * s;
     }
     const double inner = scale * (18.0 * q - 12.0);

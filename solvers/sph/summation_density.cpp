@@ -4,19 +4,18 @@
 
 namespace wake {
 
-double selfDensityExcess(const SphParameters& sph) {
-  if (sph.kernel_shape != KernelShape::kWendlandC2) return 0.0;
-  const double s = sph.spacing;
-  const SmoothingKernel W(sph.support_radius, sph.kernel_shape);
-  return (latticeDensitySum(W, s) - 1.0) / (s * s * s);
+double selfDensityExcess(const SmoothingKernel& kernel, double spacing) {
+  if (kernel.shape() != KernelShape::kWendlandC2) return 0.0;
+  const double s = spacing;
+  return (latticeDensitySum(kernel, s) - 1.0) / (s * s * s);
 }
 
 void computeSummationDensity(SimulationState& state) {
   FluidParticles& f = state.fluid;
   const BoundaryParticles& b = state.boundary;
   const SmoothingKernel& W = state.kernel;
-  // A few hundred kernel evaluations, against the liquid's millions below.
-  const double excess = selfDensityExcess(state.sph);
+  // The kernel the sums below use. A few hundred evaluations, against the liquid's millions.
+  const double excess = selfDensityExcess(W, state.sph.spacing);
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -15,11 +15,11 @@
 
 namespace wake {
 struct SimulationState;
-struct SphParameters;
+class SmoothingKernel;
 
-// (L - 1) / s^3 of the state's kernel and spacing, 1/m^3: what the summation subtracts per unit
-// of m_i; 0 for the cubic spline.
-double selfDensityExcess(const SphParameters& sph);
+// (L - 1) / s^3 of `kernel` on a lattice of `spacing` (m), 1/m^3: what the summation subtracts
+// per unit of m_i; 0 for the cubic spline.
+double selfDensityExcess(const SmoothingKernel& kernel, double spacing);
 
 void computeSummationDensity(SimulationState& state);
 

@@ -1,6 +1,7 @@
 // The smoothing kernels (cubic spline, Wendland C2): normalisation, compact support, gradient
 // antisymmetry and consistency with the value (finite differences), the Fourier transform that
-// separates the two (pairing stability), and the lattice sum the particle mass is divided by.
+// separates the two (pairing stability), and the lattice sum whose excess the summation density
+// takes off with Wendland C2 (sph/summation_density.h).
 #include "core/smoothing_kernel.h"
 
 #include <gtest/gtest.h>
@@ -38,8 +39,8 @@ double radialIntegral(F f, double h, int n) {
 }
 
 TEST_P(SmoothingKernelShapes, IntegratesToOneRadially) {
-  // The spline is a piecewise cubic, so Simpson is exact up to rounding; Wendland C2 times r^2
-  // is a polynomial of degree 7, Simpson's error with 2,000 intervals is ~1e-14.
+  // W r^2 is a piecewise polynomial of degree 5 (spline, pieces joining at the node h/2) or 7
+  // (Wendland C2); Simpson's error with 2,000 intervals is of order (h/2000)^4, ~1e-14.
   for (double h : {0.01, 0.5, 3.0}) {
     const SmoothingKernel W(h, GetParam());
     EXPECT_NEAR(radialIntegral([&](double r) { return W.value(r); }, h, 2000), 1.0, 1e-10)

@@ -31,6 +31,9 @@ def test_fine_halves_every_length_and_alpha_is_set_on_both_terms():
     assert "relaxation_damping" not in relaxed["time"]
     damped = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None, relaxation=0.5, damping=20.0)
     assert damped["time"]["relaxation_damping"] == 20.0
+    assert "kernel" not in quick["discretisation"]  # the scene's own (the loader's default)
+    wendland = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None, kernel="wendland_c2")
+    assert wendland["discretisation"]["kernel"] == "wendland_c2"
 
 
 @needs_module
