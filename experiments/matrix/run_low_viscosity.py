@@ -12,7 +12,8 @@ speed every half second and the energy budget at the end (docs/robustness.md "St
 --alpha sets fluid.viscosity_alpha and fluid.boundary_viscosity_alpha; --fine halves the liquid
 and obstacle spacing, the support radius and time.max_dt (8x the liquid particles);
 --boundary-pressure picks fluid.boundary_pressure (ghost, mirrored, akinci); --kernel the
-discretisation.kernel (cubic_spline, wendland_c2); --relaxation S sets
+discretisation.kernel (cubic_spline, wendland_c2) and --support-ratio R the support radius R
+spacings (applied after --fine); --relaxation S sets
 time.relaxation_time (S seconds of settling the start lattice before t = 0) and --damping G its
 time.relaxation_damping (1/s); --every-step takes the maximum speed of every step and prints its
 maximum per second of simulated time, the total energy's spread (sampled every 50 steps) and the
@@ -39,7 +40,7 @@ SCENES = ROOT / "experiments" / "scenes"
 
 def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str | None,
                    relaxation: float = 0.0, damping: float | None = None,
-                   kernel: str | None = None) -> dict:
+                   kernel: str | None = None, support_ratio: float | None = None) -> dict:
     doc = copy.deepcopy(json.loads((SCENES / f"{name}.json").read_text()))
     if relaxation > 0:
         doc["time"]["relaxation_time"] = relaxation
@@ -51,6 +52,9 @@ def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str |
         doc["fluid"]["boundary_pressure"] = boundary_pressure
     if kernel:
         doc["discretisation"]["kernel"] = kernel
+    if support_ratio:
+        d = doc["discretisation"]
+        d["support_radius"] = support_ratio * d["spacing"]
     if fine:
         d = doc["discretisation"]
         d["support_radius"] /= 2
@@ -134,6 +138,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--boundary-pressure", choices=("ghost", "mirrored", "akinci"))
     ap.add_argument("--kernel", choices=("cubic_spline", "wendland_c2"),
                     help="discretisation.kernel (default: the scene's)")
+    ap.add_argument("--support-ratio", type=float,
+                    help="discretisation.support_radius as a multiple of the spacing (the scenes: 2)")
     ap.add_argument("--time", type=float, help="end time, s (default: the scene's time.end_time)")
     ap.add_argument("--relaxation", type=float, default=0.0,
                     help="time.relaxation_time, s: settle the start lattice first (sph/start_relaxation.h)")
@@ -144,7 +150,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--front", help="x positions (m), comma-separated: when the front reaches each")
     a = ap.parse_args(argv)
-    doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure, a.relaxation, a.damping, a.kernel)
+    doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure, a.relaxation, a.damping, a.kernel,
+                         a.support_ratio)
     end = a.time if a.time else doc["time"]["end_time"]
     if a.every_step:
         r = run_every_step(doc, end, a.threads)
