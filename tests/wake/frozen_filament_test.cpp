@@ -5,7 +5,8 @@
 // between, removeInducedVelocity + addInducedVelocity of the ring over the whole liquid, runs
 // 1,000 steps. kReplace keeps |v| below the SPH speed of the same tank without the ring plus
 // twice the ring's largest induced speed; kAccumulate (Eq. 9 read as an increment) grows to many
-// times that.
+// times that. A second test holds a ring the particles resolve and measures how much of its flow
+// the liquid keeps (issue 17, item 1).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,16 +45,29 @@ struct FrozenRing {
   double max_induced = 0.0;  // m/s, largest |u'| applied over the run
 };
 
-std::shared_ptr<FrozenRing> makeRing(WakeParameters::Superposition mode) {
+// A horizontal ring of `nodes` nodes around `centre` (m), radius `radius` (m), circulation
+// `gamma` (m^2/s), core radius `core` (m).
+struct RingShape {
+  Vec3 centre{0.25, 0.25, 0.15};
+  double radius = 0.08, gamma = 1e-2, core = 0.025;
+  int nodes = 32;
+};
+
+std::shared_ptr<FrozenRing> makeRing(WakeParameters::Superposition mode, const RingShape& shape) {
   auto r = std::make_shared<FrozenRing>();
   std::vector<Vec3> nodes;
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 32;
-    nodes.push_back({0.25 + 0.08 * std::cos(a), 0.25 + 0.08 * std::sin(a), 0.15});
+  for (int k = 0; k < shape.nodes; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / shape.nodes;
+    nodes.push_back(shape.centre +
+                    Vec3{shape.radius * std::cos(a), shape.radius * std::sin(a), 0.0});
   }
-  r->ring.add(nodes, 1e-2, 0.025);
+  r->ring.add(nodes, shape.gamma, shape.core);
   r->mode = mode;
   return r;
+}
+
+std::shared_ptr<FrozenRing> makeRing(WakeParameters::Superposition mode) {
+  return makeRing(mode, RingShape{});
 }
 
 VariantRegistry registryWith(const std::shared_ptr<FrozenRing>& ring) {
@@ -175,6 +189,73 @@ TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
   EXPECT_GT(replaced.early, 0.5 * u_max);
   EXPECT_LT(replaced.early, sph.early + 2.0 * u_max);
   EXPECT_GT(accumulated.all, 10.0 * replaced.all);
+}
+
+// The share of the ring's flow the liquid carries: sum_i v_i . u'_i / sum_i u'_i . u'_i over all
+// liquid (1: the total velocity holds u' in full; 0: the SPH part cancels it; the weight u'^2
+// puts the measure where the ring acts).
+double keptShare(const SimulationState& s) {
+  double vu = 0.0, uu = 0.0;
+  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
+    vu += dot(s.fluid.velocity[i], s.fluid.induced_velocity[i]);
+    uu += squaredNorm(s.fluid.induced_velocity[i]);
+  }
+  return uu > 0.0 ? vu / uu : 0.0;
+}
+
+// hydrostatic_quick's tank (0.6 x 0.6 m, 0.5 m deep, 11,520 particles at 0.025 m) with gravity g
+// (m/s^2, downwards) and the artificial viscosity on v - u' (the default) or on v.
+SceneConfig openTank(double g, bool viscosity_on_induced) {
+  std::ifstream in(test::scenePath("hydrostatic_quick"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["fluid"]["gravity"] = {0.0, 0.0, -g};
+  doc["fluid"]["viscosity_on_induced"] = viscosity_on_induced;
+  return parseScene(doc, test::scenePath("hydrostatic_quick"));
+}
+
+double keptShareAfter(int steps, double g, bool viscosity_on_induced, const RingShape& shape) {
+  const auto ring = makeRing(WakeParameters::Superposition::kReplace, shape);
+  Simulation sim(openTank(g, viscosity_on_induced), "frozen_ring", registryWith(ring), 2);
+  for (int k = 0; k < steps; ++k) sim.step();
+  return keptShare(sim.state());
+}
+
+// Issue 17, item 1: u' survives the SPH step. A ring resolved by the particles (R = 4.8 spacings,
+// core 2 spacings, 48 nodes, Gamma = 0.05 m^2/s: |u'| up to 0.167 m/s) held in the middle of the
+// tank for 1,000 steps (0.66 s). Without gravity the liquid is at rest at zero pressure and keeps
+// the ring's flow: measured 0.965 of it (axis flow 1.04 u'); with the viscosity on the whole
+// velocity, as before 2026-12-17, 0.742, falling steadily.
+// Open, printed only: under gravity the same ring keeps 0.37 after 300 steps (0.2 s); with the
+// Wendland kernel at alpha 0 after 3 s of settling, 0.26 at 0.13 s, and the share then swings
+// negative (-0.53 at 0.33 s) and back, with a period of about 0.65 s. Measured 2026-12-18 in that
+// setting (throwaway experiments, not in the repo): gravity 2 m/s^2 slows the loss as 1 / sqrt(g),
+// a speed of sound of 60 instead of 30 m/s does not change it, the loss is linear in Gamma (0.005
+// and 0.05 alike), image rings about the floor, walls and surface do not change it, and with
+// gravity off a uniform pressure of 2,500 Pa (rho0 g at the ring's depth) added to the Tait
+// pressure in a closed box reproduces it. So it is the pressure level, not the surface or the
+// boundaries: the symmetric pressure force -sum m (p_i / rho_i^2 + p_j / rho_j^2) gradW pushes each
+// particle with about -(2 p / rho) grad C (C the kernel sum of the particle volumes), and a
+// particle arrangement that u' shears is pulled back as by a shear modulus of order p. Particle
+// shifting (Lind et al. 2012 with Sun et al. 2017's anti-clustering term, A = 0.01) did not change
+// the loss; the pressure-difference form (p_j - p_i) without that term was unstable at the surface
+// within 0.1 s.
+TEST(FrozenFilament, ResolvedRingKeepsItsFlowWithoutBackgroundPressure) {
+  RingShape shape;
+  shape.centre = {0.3, 0.3, 0.25};
+  shape.radius = 0.12;
+  shape.gamma = 0.05;
+  shape.core = 0.05;
+  shape.nodes = 48;
+  const double kept = keptShareAfter(kSteps, 0.0, false, shape);
+  const double damped = keptShareAfter(kSteps, 0.0, true, shape);
+  const double under_gravity = keptShareAfter(300, 9.81, false, shape);
+  std::printf(
+      "share of the ring's flow kept: %d steps without gravity %.3f (viscosity on v: %.3f); 300 "
+      "steps under gravity %.3f\n",
+      kSteps, kept, damped, under_gravity);
+  EXPECT_GE(kept, 0.8);
+  EXPECT_LE(kept, 1.1);  // the SPH part does not add to u' either
+  EXPECT_LT(damped, kept - 0.1);
 }
 
 }  // namespace
