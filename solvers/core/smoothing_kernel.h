@@ -25,12 +25,10 @@ class SmoothingKernel {
         inv_h_(1.0 / support_radius),
         sigma_((shape == KernelShape::kWendlandC2 ? 21.0 / 2.0 : 8.0) /
                (std::numbers::pi * support_radius * support_radius * support_radius)),
-        wendland_(shape == KernelShape::kWendlandC2) {}
+        shape_(shape) {}
 
   double supportRadius() const { return h_; }
-  KernelShape shape() const {
-    return wendland_ ? KernelShape::kWendlandC2 : KernelShape::kCubicSpline;
-  }
+  KernelShape shape() const { return shape_; }
 
   // q = r/h. Cubic spline: sigma (6q^3 - 6q^2 + 1) for q <= 1/2, 2 sigma (1-q)^3 for q <= 1,
   // sigma = 8 / (pi h^3). Wendland C2: sigma (1-q)^4 (1 + 4q), sigma = 21 / (2 pi h^3).
@@ -39,7 +37,7 @@ class SmoothingKernel {
   double value(double r) const {
     const double q = r * inv_h_;
     const double t = 1.0 - q;
-    if (wendland_) {
+    if (shape_ == KernelShape::kWendlandC2) {
       const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
       return sigma_ * (s * s) * (s * s) * (1.0 + 4.0 * q);
     }
@@ -56,7 +54,7 @@ class SmoothingKernel {
     const double q = r * inv_h_;
     const double scale = sigma_ * inv_h_ * inv_h_;
     const double t = 1.0 - q;
-    if (wendland_) {
+    if (shape_ == KernelShape::kWendlandC2) {
       const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
       return -20.0 * scale * s * s * s;
     }
@@ -71,7 +69,7 @@ class SmoothingKernel {
     double num, den;
   };
   Fraction derivativeOverRFraction(double r) const {
-    if (wendland_) return {derivativeOverR(r), 1.0};
+    if (shape_ == KernelShape::kWendlandC2) return {derivativeOverR(r), 1.0};
     const double q = r * inv_h_;
     const double scale = sigma_ * inv_h_ * inv_h_;
     const double t = 1.0 - q;
@@ -88,7 +86,7 @@ class SmoothingKernel {
   double h_;
   double inv_h_;
   double sigma_;
-  bool wendland_;
+  KernelShape shape_;
 };
 
 // sum_k W(|k| s) s^3 over the points k of a cubic lattice of spacing s (dimensionless): the
