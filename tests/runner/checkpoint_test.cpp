@@ -36,8 +36,7 @@ std::vector<double> readColumn(const std::string& path, const std::string& datas
 // A small dam break (1,200 liquid particles), so the runs below take a few seconds; it is given
 // as a document, because a resumed run re-reads the scene from the checkpoint's copy.
 SceneConfig smallDamBreak() {
-  std::ifstream in(test::scenePath("dam_break_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("dam_break_quick");
   doc["tank"]["max"] = {0.8, 0.3, 0.5};
   doc["liquid_blocks"][0]["max"] = {0.25, 0.3, 0.4};
   return parseScene(doc, test::scenePath("dam_break_quick"));
@@ -231,8 +230,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CheckpointOfScene,
 // resumed simulation is built without settling again (as wake-run --resume does) and still
 // continues bit-identically.
 TEST(Checkpoint, SettledStartResumesWithoutSettlingAgain) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["time"]["relaxation_time"] = 0.02;
   const SceneConfig scene = parseScene(doc, "<settled tank>");
   Simulation full(scene, "wcsph", makeDefaultRegistry(), 2);

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "core/fault_check.h"
@@ -17,15 +16,10 @@
 namespace wake {
 namespace {
 
-nlohmann::json sceneDocument(const std::string& name) {
-  std::ifstream in(test::scenePath(name));
-  return nlohmann::json::parse(in);
-}
-
 // A small closed dam break (1,920 liquid particles, h = 0.05 m, c = 35 m/s), the base of most
 // cases: small enough that hundreds of steps take a second or two.
 nlohmann::json smallDamBreak() {
-  nlohmann::json doc = sceneDocument("dam_break_quick");
+  nlohmann::json doc = test::sceneDocument("dam_break_quick");
   doc["tank"]["max"] = {0.8, 0.3, 0.5};
   doc["liquid_blocks"][0]["max"] = {0.25, 0.3, 0.4};
   return doc;
@@ -162,7 +156,7 @@ TEST(Extremes, CoincidentParticlesStayFinite) {
 }
 
 TEST(Extremes, ObstacleFasterThanSoundStopsWithASpeedBlowUp) {
-  nlohmann::json doc = sceneDocument("cylinder_moving_quick");
+  nlohmann::json doc = test::sceneDocument("cylinder_moving_quick");
   const double c = doc["fluid"]["speed_of_sound"];
   doc["obstacles"][0]["motion"]["velocity"] = {2.0 * c, 0.0, 0.0};
   doc["time"]["end_time"] = 0.1;  // x = 3 + 8 m: the scene check keeps it out of the far wall

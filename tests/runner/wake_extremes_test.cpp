@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "core/fault_check.h"
@@ -20,15 +19,10 @@
 namespace wake {
 namespace {
 
-nlohmann::json sceneDocument(const std::string& name) {
-  std::ifstream in(test::scenePath(name));
-  return nlohmann::json::parse(in);
-}
-
 // The quick cylinder with the paper's own sampling (the extremes below are of Eqs. 5-7 and the
 // section loops; the scene's default is the shedding mode) and `wake` on top.
 nlohmann::json cylinderWith(const nlohmann::json& wake) {
-  nlohmann::json doc = sceneDocument("cylinder_static_quick");
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"]["emission"] = "sections";
   for (const auto& [key, value] : wake.items()) doc["wake"][key] = value;
   return doc;
@@ -112,7 +106,7 @@ TEST(WakeExtremes, HugeCriticalReynoldsGivesExactlyWcsph) {
 
 // No obstacle, so Cv is empty: the wake variants run and equal WCSPH bit for bit.
 TEST(WakeExtremes, EmptyWakeRegionGivesExactlyWcsph) {
-  const SceneConfig scene = parseScene(sceneDocument("dam_break_quick"), "x.json");
+  const SceneConfig scene = parseScene(test::sceneDocument("dam_break_quick"), "x.json");
   for (const char* variant : {"filament", "filament_st", "vortex_particle"}) {
     Simulation wake(scene, variant, makeDefaultRegistry(), 2);
     Simulation plain(scene, std::string(variant) == "filament_st" ? "wcsph_st" : "wcsph",
@@ -160,7 +154,7 @@ TEST(WakeExtremes, LiteralPaperCirculationStopsWithASpeedBlowUp) {
 // A towed cylinder (Cv moves with it) with every wake variant: runs stably for 50 steps (past the
 // first emission at 0.2 s).
 TEST(WakeExtremes, TowedCylinderRunsWithEveryWakeVariant) {
-  const SceneConfig scene = parseScene(sceneDocument("cylinder_moving_quick"), "x.json");
+  const SceneConfig scene = parseScene(test::sceneDocument("cylinder_moving_quick"), "x.json");
   for (const char* variant : {"filament", "filament_st", "vortex_particle"}) {
     Simulation sim(scene, variant, makeDefaultRegistry(), 2);
     const Outcome o = run(sim, 50);

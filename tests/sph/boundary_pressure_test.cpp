@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include "core/simulation_state.h"
@@ -31,8 +30,7 @@ namespace {
 constexpr int kThreads = 1;
 
 nlohmann::json restingTank(const std::string& boundary_pressure, double alpha) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["fluid"]["boundary_pressure"] = boundary_pressure;
   doc["fluid"]["viscosity_alpha"] = alpha;
   doc["fluid"]["boundary_viscosity_alpha"] = alpha;

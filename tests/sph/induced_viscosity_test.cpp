@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
@@ -25,8 +24,7 @@ namespace {
 enum class Motion { kResolved, kBothResolved, kWInduced };
 
 std::vector<Vec3> accelerations(bool on_induced, Motion motion) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["fluid"]["viscosity_alpha"] = 0.5;
   doc["fluid"]["viscosity_on_induced"] = on_induced;
   auto state = buildInitialState(parseScene(doc, "<tank>"));

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
@@ -22,8 +21,7 @@ namespace {
 constexpr int kThreads = 1;  // as the other tests here: ctest runs two at once on two cores
 
 nlohmann::json tank(double relaxation_time) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["time"]["relaxation_time"] = relaxation_time;
   return doc;
 }

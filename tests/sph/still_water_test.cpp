@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
@@ -32,8 +31,7 @@ struct RestingRun {
 
 RestingRun restingTank(double alpha, double seconds, double relaxation_time = 0.0,
                        const char* kernel = "cubic_spline") {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["fluid"]["viscosity_alpha"] = alpha;
   doc["fluid"]["boundary_viscosity_alpha"] = alpha;
   doc["time"]["end_time"] = seconds;
@@ -127,8 +125,7 @@ namespace {
 class ObstacleSceneAtLowViscosity : public testing::TestWithParam<const char*> {};
 
 TEST_P(ObstacleSceneAtLowViscosity, RunsItsWholeSceneTime) {
-  std::ifstream in(test::scenePath(GetParam()));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument(GetParam());
   doc["fluid"]["viscosity_alpha"] = 0.01;
   doc["fluid"]["boundary_viscosity_alpha"] = 0.01;
   const SceneConfig scene = parseScene(doc, test::scenePath(GetParam()));

@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "../runner/scene_paths.h"
 #include "runner/scene_config.h"
@@ -27,8 +26,7 @@ namespace {
 constexpr double kCentreY = 4.0, kStrouhal = 0.6;
 
 nlohmann::json sheddingDocument() {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"emission", "shedding"}, {"strouhal", kStrouhal}};
   return doc;
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <vector>
 
 #include "../runner/scene_paths.h"
@@ -21,8 +20,7 @@ namespace wake {
 namespace {
 
 double meanStaleness(int interval) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"evaluation_interval", interval}};
   Simulation sim(parseScene(doc, "interval.json"), "filament", makeDefaultRegistry(), 2);
   SimulationState& s = sim.state();

@@ -18,8 +18,7 @@ namespace wake {
 namespace {
 
 SceneConfig lowReynoldsCylinder() {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", 10.0}};
   return parseScene(doc, test::scenePath("cylinder_static_quick"));
 }

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -28,8 +27,7 @@ namespace {
 constexpr double kFrequency = 10.0;
 
 SceneConfig lowReynoldsCylinder() {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}};
   return parseScene(doc, test::scenePath("cylinder_static_quick"));
 }
@@ -119,8 +117,7 @@ struct BudgetRun {
 constexpr double kAboveCap = 0.1;  // m, above the bottom cap's samples (spacing 0.125 m)
 
 BudgetRun runWithBudget(double budget) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {
       {"critical_reynolds", 500.0}, {"emission_frequency", kFrequency}, {"element_budget", budget}};
   Simulation sim(parseScene(doc, test::scenePath("cylinder_static_quick")), "filament",

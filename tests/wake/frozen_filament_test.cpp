@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <numbers>
 
@@ -31,8 +30,7 @@ namespace {
 constexpr int kSteps = 1000;
 
 SceneConfig smallTank() {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["tank"]["max"] = {0.5, 0.5, 0.5};
   doc["liquid_blocks"][0]["max"] = {0.5, 0.5, 0.3};
   return parseScene(doc, test::scenePath("hydrostatic_quick"));
@@ -206,8 +204,7 @@ double keptShare(const SimulationState& s) {
 // hydrostatic_quick's tank (0.6 x 0.6 m, 0.5 m deep, 11,520 particles at 0.025 m) with gravity g
 // (m/s^2, downwards) and the artificial viscosity on v - u' (the default) or on v.
 SceneConfig openTank(double g, bool viscosity_on_induced) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["fluid"]["gravity"] = {0.0, 0.0, -g};
   doc["fluid"]["viscosity_on_induced"] = viscosity_on_induced;
   return parseScene(doc, test::scenePath("hydrostatic_quick"));

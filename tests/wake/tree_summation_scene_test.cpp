@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <vector>
 
 #include "../runner/scene_paths.h"
@@ -38,8 +37,7 @@ Errors compare(const std::vector<Vec3>& approx, const std::vector<Vec3>& exact) 
 }
 
 SceneConfig quickCylinder(double opening_angle) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"opening_angle", opening_angle}};
   return parseScene(doc, "tree.json");
 }

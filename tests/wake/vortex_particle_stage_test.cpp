@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -28,8 +27,7 @@ namespace wake {
 namespace {
 
 SceneConfig cylinder(double frequency) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"] = {{"critical_reynolds", 500.0}, {"emission_frequency", frequency}};
   return parseScene(doc, test::scenePath("cylinder_static_quick"));
 }
@@ -140,8 +138,7 @@ TEST(VortexParticleStage, ParticlesStayOutOfSolids) {
 // The full method's scene keys: recorded with their defaults (the nominal mu / rho0 for the
 // strength exchange's nu), and a bad choice names its key.
 TEST(VortexParticleStage, FullMethodKeysAreReadAndRecorded) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   const SceneConfig plain = parseScene(doc, "c.json");
   EXPECT_EQ(plain.resolved["wake"]["vortex_particle_method"], "baseline");
   EXPECT_DOUBLE_EQ(plain.resolved["wake"]["vortex_viscosity"].get<double>(),

@@ -4,7 +4,6 @@
 // with the scene's parameters, and the filament variant's elements are found there.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <stdexcept>
 #include <utility>
 
@@ -29,8 +28,7 @@ TEST(WakeState, AbsentFromAHandBuiltStateUntilAStageCreatesIt) {
 }
 
 TEST(WakeState, EveryRunHasOneWithTheScenesParameters) {
-  std::ifstream in(test::scenePath("cylinder_static_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
   doc["wake"]["core_radius"] = 0.0375;
   const SceneConfig scene = parseScene(doc, test::scenePath("cylinder_static_quick"));
   Simulation plain(scene, "wcsph", makeDefaultRegistry(), 1);

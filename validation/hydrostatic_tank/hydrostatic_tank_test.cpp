@@ -15,7 +15,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include <fstream>
 #include <string>
 
 #include "runner/scene_config.h"
@@ -29,8 +28,7 @@ namespace {
 class HydrostaticTank : public testing::TestWithParam<const char*> {};
 
 TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
-  std::ifstream in(test::scenePath("hydrostatic_quick"));
-  nlohmann::json doc = nlohmann::json::parse(in);
+  nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["discretisation"]["kernel"] = GetParam();
   const SceneConfig scene = parseScene(doc, test::scenePath("hydrostatic_quick"));
   const double s = scene.sph.spacing, rho0 = scene.sph.rest_density, g = -scene.sph.gravity.z;
