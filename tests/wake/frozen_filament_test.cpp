@@ -210,6 +210,17 @@ SceneConfig openTank(double g, bool viscosity_on_induced) {
   return parseScene(doc, test::scenePath("hydrostatic_quick"));
 }
 
+// R = 4.8 spacings, core 2 spacings, 48 nodes, Gamma = 0.05 m^2/s, in the middle of openTank.
+RingShape resolvedRing() {
+  RingShape shape;
+  shape.centre = {0.3, 0.3, 0.25};
+  shape.radius = 0.12;
+  shape.gamma = 0.05;
+  shape.core = 0.05;
+  shape.nodes = 48;
+  return shape;
+}
+
 double keptShareAfter(int steps, double g, bool viscosity_on_induced, const RingShape& shape) {
   const auto ring = makeRing(WakeParameters::Superposition::kReplace, shape);
   Simulation sim(openTank(g, viscosity_on_induced), "frozen_ring", registryWith(ring), 2);
@@ -237,12 +248,7 @@ double keptShareAfter(int steps, double g, bool viscosity_on_induced, const Ring
 // the loss; the pressure-difference form (p_j - p_i) without that term was unstable at the surface
 // within 0.1 s.
 TEST(FrozenFilament, ResolvedRingKeepsItsFlowWithoutBackgroundPressure) {
-  RingShape shape;
-  shape.centre = {0.3, 0.3, 0.25};
-  shape.radius = 0.12;
-  shape.gamma = 0.05;
-  shape.core = 0.05;
-  shape.nodes = 48;
+  const RingShape shape = resolvedRing();
   const double kept = keptShareAfter(kSteps, 0.0, false, shape);
   const double damped = keptShareAfter(kSteps, 0.0, true, shape);
   const double under_gravity = keptShareAfter(300, 9.81, false, shape);
@@ -253,6 +259,47 @@ TEST(FrozenFilament, ResolvedRingKeepsItsFlowWithoutBackgroundPressure) {
   EXPECT_GE(kept, 0.8);
   EXPECT_LE(kept, 1.1);  // the SPH part does not add to u' either
   EXPECT_LT(damped, kept - 0.1);
+}
+
+// The same ring given once, at t = 0, as the liquid's velocity, and left to plain WCSPH: the share
+// sum_i v_i . u0_i / sum_i u0_i . u0_i, u0 the ring's field where particle i started (the ring
+// moves 1-2 cm in the run). This is the solver's own behaviour, with no wake stage: without gravity
+// the flow decays under the artificial viscosity alone (measured 0.802 after 600 steps, 0.4 s);
+// under gravity it is gone by 0.27 s and reverses (printed; measured 0.327 at 300 steps, -0.315 at
+// 600), the same loss as the held ring's above. So the background-pressure rigidity stops slow
+// resolved vortices too, not only the synthesised u'.
+double resolvedShareAfter(int steps, double g) {
+  Simulation sim(openTank(g, false), "wcsph", makeDefaultRegistry(), 2);
+  const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
+  FluidParticles& f = sim.state().fluid;
+  std::vector<Vec3> u0(f.size());
+  inducedVelocity(ring->ring, f.position, u0);
+  std::vector<Vec3> u0_by_id(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.velocity[i] += u0[i];
+    u0_by_id.at(f.id[i]) = u0[i];
+  }
+  for (int k = 0; k < steps; ++k) sim.step();
+  double vu = 0.0, uu = 0.0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Vec3 u = u0_by_id.at(f.id[i]);
+    vu += dot(f.velocity[i], u);
+    uu += squaredNorm(u);
+  }
+  return vu / uu;
+}
+
+TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutGravity) {
+  const double without_gravity = resolvedShareAfter(600, 0.0);
+  const double under_gravity = resolvedShareAfter(300, 9.81);
+  std::printf(
+      "share of a resolved ring's initial flow: 600 steps without gravity %.3f, 300 steps "
+      "under gravity %.3f\n",
+      without_gravity, under_gravity);
+  // Monaghan's alpha = 0.02 acts as nu = alpha h c / 10 = 3e-3 m^2/s; over 0.4 s that is
+  // sqrt(nu t) = 0.7 spacings of core growth, a loss of the order measured.
+  EXPECT_GE(without_gravity, 0.7);
+  EXPECT_LE(without_gravity, 1.0);
 }
 
 }  // namespace
