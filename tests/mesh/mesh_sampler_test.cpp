@@ -56,26 +56,27 @@ void expectOutwardNormals(const TriangleMesh& mesh, const SampledSurface& s) {
   EXPECT_EQ(wrong, 0u) << "of " << s.positions.size() << " particles";
 }
 
-TEST(MeshSampler, CylinderSpacingIsEvenAtPaperCount) {
-  const TriangleMesh mesh = makeCylinderMesh(kPaperCylinderRadius, kPaperCylinderHeight, 256);
-  const SampledSurface s = sampleMesh(mesh, kSpacing, kFlowX, 42);
+// The paper's particle count within 1 %, and nearest-neighbour distances within 0.8-1.2 spacings
+// with the median within 5 % of one spacing.
+void expectEvenSpacingAtCount(const char* name, const SampledSurface& s, double paper_count) {
   const auto stats = test::spacingStats(s.positions, kSpacing);
-  test::reportSpacing("cylinder", s.positions.size(), stats);
-  EXPECT_NEAR(static_cast<double>(s.positions.size()), 4210, 0.01 * 4210);
+  test::reportSpacing(name, s.positions.size(), stats);
+  EXPECT_NEAR(static_cast<double>(s.positions.size()), paper_count, 0.01 * paper_count);
   EXPECT_GE(stats.min, 0.8);
   EXPECT_LE(stats.max, 1.2);
   EXPECT_NEAR(stats.median, 1.0, 0.05);
 }
 
+TEST(MeshSampler, CylinderSpacingIsEvenAtPaperCount) {
+  const TriangleMesh mesh = makeCylinderMesh(kPaperCylinderRadius, kPaperCylinderHeight, 256);
+  expectEvenSpacingAtCount("cylinder", sampleMesh(mesh, kSpacing, kFlowX, 42), 4210);
+}
+
 TEST_F(BunnySampler, SpacingIsEvenAtPaperCount) {
-  const SampledSurface s =
-      sampleMeshFile(WAKE_BUNNY_MESH, bunnyPlacement(kPaperBunnyScale), kSpacing, kFlowX, 42);
-  const auto stats = test::spacingStats(s.positions, kSpacing);
-  test::reportSpacing("bunny", s.positions.size(), stats);
-  EXPECT_NEAR(static_cast<double>(s.positions.size()), 12642, 0.01 * 12642);
-  EXPECT_GE(stats.min, 0.8);
-  EXPECT_LE(stats.max, 1.2);
-  EXPECT_NEAR(stats.median, 1.0, 0.05);
+  expectEvenSpacingAtCount(
+      "bunny",
+      sampleMeshFile(WAKE_BUNNY_MESH, bunnyPlacement(kPaperBunnyScale), kSpacing, kFlowX, 42),
+      12642);
 }
 
 TEST(MeshSampler, CylinderNormalsPointOutward) {
