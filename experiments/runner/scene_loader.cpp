@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,6 +27,11 @@ void readFluid(JsonReader r, SphParameters& p) {
   p.boundary_pressure = bp == "mirrored" ? BoundaryPressure::kMirrored
                         : bp == "akinci" ? BoundaryPressure::kAkinci
                                          : BoundaryPressure::kGhost;
+  p.hydrostatic_reference =
+      r.choice("pressure_reference", "absolute", {"absolute", "hydrostatic"}) == "hydrostatic";
+  // Resolved against the tank and the liquid blocks in resolveHydrostaticReference.
+  p.still_surface_z = r.has("still_surface_z") ? r.number("still_surface_z", 0.0)
+                                                : std::numeric_limits<double>::quiet_NaN();
   r.rejectUnknownKeys();
 }
 
@@ -323,6 +330,42 @@ void readChannel(JsonReader r, SceneConfig& s) {
 
 }  // namespace
 
+namespace {
+
+// fluid.pressure_reference "hydrostatic" needs gravity along -z, and a still surface inside the
+// tank: fluid.still_surface_z, by default the top of the highest liquid block.
+void resolveHydrostaticReference(SceneConfig& s) {
+  SphParameters& p = s.sph;
+  nlohmann::json& fluid = s.resolved["fluid"];
+  if (!p.hydrostatic_reference) {
+    if (!std::isnan(p.still_surface_z))
+      throw SceneError(s.file, "fluid.still_surface_z",
+                       "is only used with fluid.pressure_reference \"hydrostatic\"");
+    fluid.erase("still_surface_z");
+    p.still_surface_z = 0.0;
+    return;
+  }
+  if (p.gravity.x != 0.0 || p.gravity.y != 0.0 || !(p.gravity.z < 0.0))
+    throw SceneError(s.file, "fluid.pressure_reference",
+                     "\"hydrostatic\" needs fluid.gravity along -z, (0, 0, g) with g < 0");
+  if (std::isnan(p.still_surface_z)) {
+    if (s.liquid_blocks.empty())
+      throw SceneError(s.file, "fluid.still_surface_z",
+                       "is required with pressure_reference \"hydrostatic\" when the scene has "
+                       "no liquid_blocks");
+    p.still_surface_z = -std::numeric_limits<double>::infinity();
+    for (const LiquidBlock& b : s.liquid_blocks)
+      p.still_surface_z = std::max(p.still_surface_z, b.max.z);
+  }
+  if (!(p.still_surface_z >= s.tank.min.z && p.still_surface_z <= s.tank.max.z))
+    throw SceneError(s.file, "fluid.still_surface_z",
+                     "must lie in the tank's height range [" + std::to_string(s.tank.min.z) +
+                         ", " + std::to_string(s.tank.max.z) + "] m");
+  fluid["still_surface_z"] = p.still_surface_z;
+}
+
+}  // namespace
+
 SceneConfig parseScene(const nlohmann::json& document, const std::string& origin) {
   SceneConfig s;
   s.file = origin;
@@ -346,6 +389,7 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   readObstacles(top, s);
   readWake(top.child("wake"), s);
   top.rejectUnknownKeys();
+  resolveHydrostaticReference(s);
   return s;
 }
 

@@ -38,6 +38,15 @@ struct SphParameters {
   // whole velocity, as until 2026-12-17. No effect without a wake stage (u' = 0).
   bool viscosity_on_induced = false;
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
+  // true: the momentum equation's pair sums see p - p_ref instead of p, with the still water's
+  // hydrostatic pressure p_ref(z) = rho0 |g| max(still_surface_z - z, 0) (gravity along -z), and
+  // its exact gradient enters as the body force -grad p_ref / rho_i = -rho0 g / rho_i below the
+  // still surface (sph/pressure_viscosity_forces.h). The symmetric pair sum pushes each particle
+  // with about -(2 p / rho) grad C (C the kernel sum of the volumes): under the full hydrostatic
+  // pressure that makes the particle arrangement resist slow shear like a solid of shear modulus
+  // ~ p (tests/wake/frozen_filament_test.cpp). false: the absolute pressure, as before.
+  bool hydrostatic_reference = false;
+  double still_surface_z = 0.0;  // m, the still surface's height for hydrostatic_reference
 };
 
 struct TimeStepParameters {

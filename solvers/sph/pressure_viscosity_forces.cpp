@@ -1,5 +1,6 @@
 #include "sph/pressure_viscosity_forces.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -30,9 +31,16 @@ void computePressureViscosityForces(SimulationState& state) {
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   // p / rho^2 once per particle instead of once per pair: the same value, a division less.
   std::vector<double> pressure_term(f.size());
+  // p_ref of fluid.pressure_reference "hydrostatic" (core/sph_parameters.h), 0 otherwise.
+  const double ref_weight =
+      prm.hydrostatic_reference ? -prm.rest_density * prm.gravity.z : 0.0;  // rho0 |g|, Pa/m
+  const bool referenced = prm.hydrostatic_reference;
+  const auto reference = [&](const Vec3& x) {
+    return referenced ? ref_weight * std::max(prm.still_surface_z - x.z, 0.0) : 0.0;
+  };
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i)
-    pressure_term[i] = f.pressure[i] / (f.density[i] * f.density[i]);
+    pressure_term[i] = (f.pressure[i] - reference(f.position[i])) / (f.density[i] * f.density[i]);
   // The boundary's own pressure term P_b of a_i -= sum_b Psi_b (p_i/rho_i^2 + P_b) gradW_ib
   // (core/sph_parameters.h, BoundaryPressure): per boundary particle for kGhost, p_i / rho0^2 of
   // the liquid particle for kMirrored, nothing for kAkinci.
@@ -44,7 +52,9 @@ void computePressureViscosityForces(SimulationState& state) {
   const auto nb = static_cast<std::ptrdiff_t>(boundary_term.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < nb; ++k)
-    boundary_term[k] = b.density[k] > 0.0 ? b.pressure[k] / (b.density[k] * b.density[k]) : 0.0;
+    boundary_term[k] = b.density[k] > 0.0 ? (b.pressure[k] - reference(b.position[k])) /
+                                                (b.density[k] * b.density[k])
+                                          : 0.0;
   // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
   // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it
   // with the resolved flow's viscosity would leave -(damping of u') in v for good, a field that
@@ -67,7 +77,11 @@ void computePressureViscosityForces(SimulationState& state) {
     const Vec3 xi = f.position[i], vi = velocity[i];
     const double rho_i = f.density[i];
     const double pi_term = pressure_term[i];
+    // Gravity, and with the hydrostatic reference its pressure's exact gradient below the still
+    // surface, -grad p_ref / rho_i = -(rho0 / rho_i) g: the two nearly cancel in still water.
     Vec3 a = prm.gravity;
+    if (referenced && xi.z < prm.still_surface_z)
+      a -= prm.gravity * (prm.rest_density / rho_i);
     // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
     // pair costs one division instead of three; this reassociates the sums at round-off level.
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {
@@ -80,7 +94,7 @@ void computePressureViscosityForces(SimulationState& state) {
       a -= xij * (dW.num * f.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
     }
     const double visc_b = visc_boundary / rho_i;
-    const double own = pi_term + f.pressure[i] * mirror;
+    const double own = pi_term + (f.pressure[i] - reference(xi)) * mirror;
     for (std::uint32_t k : state.boundary_neighbours.of(i)) {
       const Vec3 xib = xi - b.position[k];
       const double r2 = squaredNorm(xib);

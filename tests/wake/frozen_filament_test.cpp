@@ -202,11 +202,20 @@ double keptShare(const SimulationState& s) {
 }
 
 // hydrostatic_quick's tank (0.6 x 0.6 m, 0.5 m deep, 11,520 particles at 0.025 m) with gravity g
-// (m/s^2, downwards) and the artificial viscosity on v - u' (the default) or on v.
-SceneConfig openTank(double g, bool viscosity_on_induced) {
+// (m/s^2, downwards), the artificial viscosity on v - u' (the default) or on v, and the pressure
+// force on the absolute pressure (the default) or on p - p_ref (fluid.pressure_reference
+// "hydrostatic", the still surface at the block's top, 0.5 m).
+struct TankSetting {
+  double g = 9.81;
+  bool viscosity_on_induced = false;
+  bool hydrostatic_reference = false;
+};
+
+SceneConfig openTank(const TankSetting& t) {
   nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
-  doc["fluid"]["gravity"] = {0.0, 0.0, -g};
-  doc["fluid"]["viscosity_on_induced"] = viscosity_on_induced;
+  doc["fluid"]["gravity"] = {0.0, 0.0, -t.g};
+  doc["fluid"]["viscosity_on_induced"] = t.viscosity_on_induced;
+  doc["fluid"]["pressure_reference"] = t.hydrostatic_reference ? "hydrostatic" : "absolute";
   return parseScene(doc, test::scenePath("hydrostatic_quick"));
 }
 
@@ -221,55 +230,53 @@ RingShape resolvedRing() {
   return shape;
 }
 
-double keptShareAfter(int steps, double g, bool viscosity_on_induced, const RingShape& shape) {
-  const auto ring = makeRing(WakeParameters::Superposition::kReplace, shape);
-  Simulation sim(openTank(g, viscosity_on_induced), "frozen_ring", registryWith(ring), 2);
+double keptShareAfter(int steps, const TankSetting& tank) {
+  const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
+  Simulation sim(openTank(tank), "frozen_ring", registryWith(ring), 2);
   for (int k = 0; k < steps; ++k) sim.step();
   return keptShare(sim.state());
 }
 
-// Issue 17, item 1: u' survives the SPH step. A ring resolved by the particles (R = 4.8 spacings,
-// core 2 spacings, 48 nodes, Gamma = 0.05 m^2/s: |u'| up to 0.167 m/s) held in the middle of the
-// tank for 1,000 steps (0.66 s). Without gravity the liquid is at rest at zero pressure and keeps
-// the ring's flow: measured 0.965 of it (axis flow 1.04 u'); with the viscosity on the whole
-// velocity, as before 2026-12-17, 0.742, falling steadily.
-// Open, printed only: under gravity the same ring keeps 0.37 after 300 steps (0.2 s); with the
-// Wendland kernel at alpha 0 after 3 s of settling, 0.26 at 0.13 s, and the share then swings
-// negative (-0.53 at 0.33 s) and back, with a period of about 0.65 s. Measured 2026-12-18 in that
-// setting (throwaway experiments, not in the repo): gravity 2 m/s^2 slows the loss as 1 / sqrt(g),
-// a speed of sound of 60 instead of 30 m/s does not change it, the loss is linear in Gamma (0.005
-// and 0.05 alike), image rings about the floor, walls and surface do not change it, and with
-// gravity off a uniform pressure of 2,500 Pa (rho0 g at the ring's depth) added to the Tait
-// pressure in a closed box reproduces it. So it is the pressure level, not the surface or the
-// boundaries: the symmetric pressure force -sum m (p_i / rho_i^2 + p_j / rho_j^2) gradW pushes each
-// particle with about -(2 p / rho) grad C (C the kernel sum of the particle volumes), and a
-// particle arrangement that u' shears is pulled back as by a shear modulus of order p. Particle
-// shifting (Lind et al. 2012 with Sun et al. 2017's anti-clustering term, A = 0.01) did not change
-// the loss; the pressure-difference form (p_j - p_i) without that term was unstable at the surface
-// within 0.1 s.
-TEST(FrozenFilament, ResolvedRingKeepsItsFlowWithoutBackgroundPressure) {
-  const RingShape shape = resolvedRing();
-  const double kept = keptShareAfter(kSteps, 0.0, false, shape);
-  const double damped = keptShareAfter(kSteps, 0.0, true, shape);
-  const double under_gravity = keptShareAfter(300, 9.81, false, shape);
+// Issue 17, item 1: u' survives the SPH step. A ring resolved by the particles (resolvedRing:
+// |u'| up to 0.167 m/s) held in the middle of the tank for 1,000 steps (0.66 s).
+// - Without gravity the liquid rests at zero pressure and keeps the ring's flow: measured 0.965
+//   (axis flow 1.04 u'); with the viscosity on the whole velocity, as before 2026-12-17, 0.743,
+//   falling steadily.
+// - Under gravity, with the absolute pressure, 0.374 after 300 steps (0.2 s), then negative. The
+//   cause, measured 2026-12-18 (throwaway experiments, not in the repo): gravity 2 m/s^2 slows the
+//   loss as 1 / sqrt(g), a speed of sound of 60 instead of 30 m/s does not change it, it is linear
+//   in Gamma (0.005 and 0.05 alike), image rings about the floor, walls and surface do not change
+//   it, and with gravity off a uniform 2,500 Pa (rho0 g at the ring's depth) added to the Tait
+//   pressure in a closed box reproduces it. So it is the pressure level: the symmetric pressure
+//   force pushes each particle with about -(2 p / rho) grad C (C the kernel sum of the particle
+//   volumes), and a particle arrangement that u' shears is pulled back as by a shear modulus of
+//   order p. Particle shifting (Lind et al. 2012 with Sun et al. 2017's anti-clustering term,
+//   A = 0.01) did not change the loss; the pressure-difference form was unstable at the surface.
+// - Under gravity with fluid.pressure_reference "hydrostatic" (the pair sums see p - p_ref, whose
+//   background is the dynamic pressure only): measured 0.842 after 1,000 steps.
+TEST(FrozenFilament, HeldRingKeepsItsFlowWithoutBackgroundPressure) {
+  const double kept = keptShareAfter(kSteps, {.g = 0.0});
+  const double damped = keptShareAfter(kSteps, {.g = 0.0, .viscosity_on_induced = true});
+  const double referenced = keptShareAfter(kSteps, {.hydrostatic_reference = true});
+  const double absolute = keptShareAfter(300, {});
   std::printf(
-      "share of the ring's flow kept: %d steps without gravity %.3f (viscosity on v: %.3f); 300 "
-      "steps under gravity %.3f\n",
-      kSteps, kept, damped, under_gravity);
+      "share of the ring's flow kept after %d steps: without gravity %.3f (viscosity on v: %.3f); "
+      "under gravity with the hydrostatic reference %.3f; under gravity with the absolute "
+      "pressure %.3f after 300 steps\n",
+      kSteps, kept, damped, referenced, absolute);
   EXPECT_GE(kept, 0.8);
   EXPECT_LE(kept, 1.1);  // the SPH part does not add to u' either
   EXPECT_LT(damped, kept - 0.1);
+  EXPECT_GE(referenced, 0.8);
+  EXPECT_LE(referenced, 1.1);
+  EXPECT_LT(absolute, referenced - 0.2);  // the option changes what it claims to change
 }
 
 // The same ring given once, at t = 0, as the liquid's velocity, and left to plain WCSPH: the share
 // sum_i v_i . u0_i / sum_i u0_i . u0_i, u0 the ring's field where particle i started (the ring
-// moves 1-2 cm in the run). This is the solver's own behaviour, with no wake stage: without gravity
-// the flow decays under the artificial viscosity alone (measured 0.802 after 600 steps, 0.4 s);
-// under gravity it is gone by 0.27 s and reverses (printed; measured 0.327 at 300 steps, -0.315 at
-// 600), the same loss as the held ring's above. So the background-pressure rigidity stops slow
-// resolved vortices too, not only the synthesised u'.
-double resolvedShareAfter(int steps, double g) {
-  Simulation sim(openTank(g, false), "wcsph", makeDefaultRegistry(), 2);
+// moves 1-2 cm in the run). This is the solver's own behaviour, with no wake stage.
+double resolvedShareAfter(int steps, const TankSetting& tank) {
+  Simulation sim(openTank(tank), "wcsph", makeDefaultRegistry(), 2);
   const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
   FluidParticles& f = sim.state().fluid;
   std::vector<Vec3> u0(f.size());
@@ -289,17 +296,25 @@ double resolvedShareAfter(int steps, double g) {
   return vu / uu;
 }
 
-TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutGravity) {
-  const double without_gravity = resolvedShareAfter(600, 0.0);
-  const double under_gravity = resolvedShareAfter(300, 9.81);
+// Without gravity the resolved ring's flow decays under the artificial viscosity alone (measured
+// 0.802 after 600 steps, 0.4 s: alpha = 0.02 acts as nu = alpha h c / 10 = 3e-3 m^2/s, sqrt(nu t)
+// = 0.7 spacings of core growth); under gravity with the absolute pressure it is gone by 0.27 s
+// and reverses (0.327 at 300 steps, -0.315 at 600), the held ring's loss: the background-pressure
+// rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.751 after 600 steps.
+TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutBackgroundPressure) {
+  const double without_gravity = resolvedShareAfter(600, {.g = 0.0});
+  const double referenced = resolvedShareAfter(600, {.hydrostatic_reference = true});
+  const double absolute = resolvedShareAfter(300, {});
   std::printf(
-      "share of a resolved ring's initial flow: 600 steps without gravity %.3f, 300 steps "
-      "under gravity %.3f\n",
-      without_gravity, under_gravity);
-  // Monaghan's alpha = 0.02 acts as nu = alpha h c / 10 = 3e-3 m^2/s; over 0.4 s that is
-  // sqrt(nu t) = 0.7 spacings of core growth, a loss of the order measured.
+      "share of a resolved ring's initial flow: 600 steps without gravity %.3f, under gravity "
+      "with the hydrostatic reference %.3f; 300 steps under gravity with the absolute pressure "
+      "%.3f\n",
+      without_gravity, referenced, absolute);
   EXPECT_GE(without_gravity, 0.7);
   EXPECT_LE(without_gravity, 1.0);
+  EXPECT_GE(referenced, 0.65);
+  EXPECT_LE(referenced, 1.0);
+  EXPECT_LT(absolute, referenced - 0.2);
 }
 
 }  // namespace
