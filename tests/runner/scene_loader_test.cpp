@@ -61,6 +61,49 @@ TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
   EXPECT_NE(e.find("wendland_c2"), std::string::npos) << e;
 }
 
+// fluid.pressure_reference: absolute by default (no still surface recorded); hydrostatic takes
+// the still surface from the highest liquid block, or from fluid.still_surface_z inside the tank;
+// it needs gravity along -z, and still_surface_z alone is an error rather than ignored.
+TEST(SceneLoader, HydrostaticPressureReferenceResolvesItsStillSurface) {
+  SceneConfig s = parseScene(minimalScene(), "scene.json");
+  EXPECT_FALSE(s.sph.hydrostatic_reference);
+  EXPECT_EQ(s.resolved["fluid"]["pressure_reference"], "absolute");
+  EXPECT_FALSE(s.resolved["fluid"].contains("still_surface_z"));
+
+  nlohmann::json doc = minimalScene();
+  doc["liquid_blocks"].push_back({{"min", {0.5, 0.5, 0.0}}, {"max", {1.0, 1.0, 0.7}}});
+  doc["fluid"]["pressure_reference"] = "hydrostatic";
+  s = parseScene(doc, "scene.json");
+  EXPECT_TRUE(s.sph.hydrostatic_reference);
+  EXPECT_DOUBLE_EQ(s.sph.still_surface_z, 0.7);
+  EXPECT_EQ(s.resolved["fluid"]["still_surface_z"], 0.7);
+
+  doc["fluid"]["still_surface_z"] = 0.4;
+  s = parseScene(doc, "scene.json");
+  EXPECT_DOUBLE_EQ(s.sph.still_surface_z, 0.4);
+
+  doc["fluid"]["still_surface_z"] = 1.5;  // above the tank (0-1 m)
+  std::string e = errorOf(doc);
+  EXPECT_NE(e.find("'fluid.still_surface_z'"), std::string::npos) << e;
+  EXPECT_NE(e.find("[0.000000, 1.000000]"), std::string::npos) << e;
+
+  doc["fluid"]["still_surface_z"] = 0.4;
+  doc["fluid"]["gravity"] = {1.0, 0.0, -9.81};
+  e = errorOf(doc);
+  EXPECT_NE(e.find("'fluid.pressure_reference'"), std::string::npos) << e;
+  EXPECT_NE(e.find("along -z"), std::string::npos) << e;
+
+  doc["fluid"].erase("gravity");
+  doc["fluid"]["pressure_reference"] = "absolute";
+  e = errorOf(doc);
+  EXPECT_NE(e.find("'fluid.still_surface_z'"), std::string::npos) << e;
+
+  doc["fluid"]["pressure_reference"] = "gauge";
+  e = errorOf(doc);
+  EXPECT_NE(e.find("'fluid.pressure_reference'"), std::string::npos) << e;
+  EXPECT_NE(e.find("hydrostatic"), std::string::npos) << e;
+}
+
 TEST(SceneLoader, UnknownKeySuggestsTheClosestKnownKey) {
   nlohmann::json doc = minimalScene();
   doc["fluid"] = {{"sped_of_sound", 20.0}};

@@ -182,8 +182,10 @@ double oracleTait(double rho, const SphParameters& p) {
 //           - sum_b Psi_b (p_i/rho_i^2 + P_b + Pi_ib) gradW_ib,
 // Pi_ij = -2 alpha h c / (rho_i + rho_j) min(v_ij.x_ij, 0) / (r^2 + 0.01 h^2) (Becker & Teschner
 // Eq. 9-10), Pi_ib the same with alpha_b h c / (2 rho_i) and v_i - v_b (Akinci Eq. 11-13), P_b by
-// the boundary pressure mode. v is v - u' unless viscosity_on_induced. `scale` gets, per
-// particle, |g| plus the magnitudes of all terms: the scale of the sum's round-off.
+// the boundary pressure mode. v is v - u' unless viscosity_on_induced. With hydrostatic_reference
+// every p (liquid, ghost, mirrored) is p - rho0 |g| max(z_s - z, 0) at its own particle, and
+// a_i gets -rho0 g / rho_i below z_s. `scale` gets, per particle, |g| plus the magnitudes of all
+// terms: the scale of the sum's round-off.
 struct Accelerations {
   std::vector<Vec3> a;
   std::vector<double> scale;
@@ -197,10 +199,17 @@ Accelerations oracleAccelerations(const SimulationState& s) {
   auto resolved = [&](std::size_t i) {
     return p.viscosity_on_induced ? f.velocity[i] : f.velocity[i] - f.induced_velocity[i];
   };
+  auto reference = [&](const Vec3& x) {
+    return p.hydrostatic_reference ? rho0 * -p.gravity.z * std::max(p.still_surface_z - x.z, 0.0)
+                                   : 0.0;
+  };
   Accelerations out{std::vector<Vec3>(f.size()), std::vector<double>(f.size())};
   for (std::size_t i = 0; i < f.size(); ++i) {
-    const double rho_i = f.density[i], own = f.pressure[i] / (rho_i * rho_i);
+    const double rho_i = f.density[i];
+    const double p_i = f.pressure[i] - reference(f.position[i]), own = p_i / (rho_i * rho_i);
     Vec3 a = p.gravity;
+    if (p.hydrostatic_reference && f.position[i].z < p.still_surface_z)
+      a -= p.gravity * (rho0 / rho_i);
     double scale = norm(p.gravity);
     for (std::size_t j = 0; j < f.size(); ++j) {
       const Vec3 xij = f.position[i] - f.position[j];
@@ -208,17 +217,18 @@ Accelerations oracleAccelerations(const SimulationState& s) {
       const double approach = std::min(dot(resolved(i) - resolved(j), xij), 0.0);
       const double pi_ij = -2.0 * p.viscosity_alpha * h * c / (rho_i + rho_j) * approach /
                            (squaredNorm(xij) + 0.01 * h * h);
-      const Vec3 term = -f.mass[j] * (own + f.pressure[j] / (rho_j * rho_j) + pi_ij) *
-                        oracleGradW(xij, h, p.kernel_shape);
+      const double p_j = f.pressure[j] - reference(f.position[j]);
+      const Vec3 term =
+          -f.mass[j] * (own + p_j / (rho_j * rho_j) + pi_ij) * oracleGradW(xij, h, p.kernel_shape);
       a += term;
       scale += norm(term);
     }
     for (std::size_t k = 0; k < b.size(); ++k) {
       const Vec3 xib = f.position[i] - b.position[k];
       double p_b = 0.0;
-      if (p.boundary_pressure == BoundaryPressure::kMirrored) p_b = f.pressure[i] / (rho0 * rho0);
+      if (p.boundary_pressure == BoundaryPressure::kMirrored) p_b = p_i / (rho0 * rho0);
       if (p.boundary_pressure == BoundaryPressure::kGhost && b.density[k] > 0.0)
-        p_b = b.pressure[k] / (b.density[k] * b.density[k]);
+        p_b = (b.pressure[k] - reference(b.position[k])) / (b.density[k] * b.density[k]);
       const double approach = std::min(dot(resolved(i) - b.velocity[k], xib), 0.0);
       const double pi_ib = -p.boundary_viscosity_alpha * h * c / (2.0 * rho_i) * approach /
                            (squaredNorm(xib) + 0.01 * h * h);
@@ -443,6 +453,7 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
     const char* name;
     bool induced, on_induced;
     KernelShape shape = KernelShape::kCubicSpline;
+    bool hydrostatic_reference = false;
   };
   double worst = 0.0;
   for (const Case c :
@@ -453,12 +464,26 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
         Case{BoundaryPressure::kGhost, "ghost", true, true},
         Case{BoundaryPressure::kGhost, "ghost, Wendland C2", true, false, KernelShape::kWendlandC2},
         Case{BoundaryPressure::kAkinci, "akinci, Wendland C2", false, false,
-             KernelShape::kWendlandC2}}) {
+             KernelShape::kWendlandC2},
+        Case{BoundaryPressure::kGhost, "ghost, hydrostatic reference", true, false,
+             KernelShape::kCubicSpline, true},
+        Case{BoundaryPressure::kMirrored, "mirrored, hydrostatic reference", false, false,
+             KernelShape::kCubicSpline, true},
+        Case{BoundaryPressure::kAkinci, "akinci, hydrostatic reference", false, false,
+             KernelShape::kWendlandC2, true}}) {
     SphParameters params = stageParameters(c.shape);
     params.boundary_pressure = c.mode;
     params.clamp_negative_pressure = false;
     params.viscosity_on_induced = c.on_induced;
     auto state = makeState(params, true);
+    if (c.hydrostatic_reference) {
+      // The still surface through the block, so that the liquid lies on both sides of it.
+      std::vector<double> z;
+      for (const Vec3& x : state->fluid.position) z.push_back(x.z);
+      std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+      state->sph.hydrostatic_reference = true;
+      state->sph.still_surface_z = z[z.size() / 2] + 0.3 * kSpacing;
+    }
     BoundaryParticles& b = state->boundary;
     for (std::size_t k = 0; k < b.size(); ++k)
       b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
@@ -476,6 +501,12 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
                 c.induced, c.on_induced, error);
     EXPECT_LT(error, kMixedSumTolerance);
     worst = std::max(worst, error);
+    if (c.hydrostatic_reference) {  // the reference changes the sums: they are not the plain ones
+      state->sph.hydrostatic_reference = false;
+      EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state)),
+                100.0 * kMixedSumTolerance);
+      state->sph.hydrostatic_reference = true;
+    }
 
     const Vec3 kept = f.position[5];
     f.position[5].x += 1e-9 * params.support_radius;

@@ -8,7 +8,9 @@
 // in layers 0-13): the symmetric pressure gradient reaches only the layers l +- 1 within h, so an
 // odd-even pattern carries no net force; with the spline it stays within the 5 %. Wendland's
 // bounds: each layer within 10 %, and the mean of each two adjacent layers within 2.5 % (measured
-// at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010).
+// at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010). A third run has the
+// pressure force on p - p_ref (fluid.pressure_reference "hydrostatic"): the pressure itself must
+// still carry the weight, to the spline's 5 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,11 +27,18 @@
 namespace wake {
 namespace {
 
-class HydrostaticTank : public testing::TestWithParam<const char*> {};
+struct TankCase {
+  const char* name;
+  const char* kernel;
+  const char* pressure_reference;
+};
+
+class HydrostaticTank : public testing::TestWithParam<TankCase> {};
 
 TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
-  doc["discretisation"]["kernel"] = GetParam();
+  doc["discretisation"]["kernel"] = GetParam().kernel;
+  doc["fluid"]["pressure_reference"] = GetParam().pressure_reference;
   const SceneConfig scene = parseScene(doc, test::scenePath("hydrostatic_quick"));
   const double s = scene.sph.spacing, rho0 = scene.sph.rest_density, g = -scene.sph.gravity.z;
   const LiquidBlock block = scene.liquid_blocks.at(0);
@@ -69,7 +78,7 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   for (int l = 0; l < layers - 2; ++l) {
     const double ratio = ratio_sum[l] / samples;
     RecordProperty("layer_" + std::to_string(l), std::to_string(ratio));
-    std::printf("%s, layer %2d: p / (rho0 g depth) = %.4f\n", GetParam(), l, ratio);
+    std::printf("%s, layer %2d: p / (rho0 g depth) = %.4f\n", GetParam().name, l, ratio);
     EXPECT_NEAR(ratio, 1.0, wendland ? 0.10 : 0.05)
         << "layer " << l << " (0 = bottom) of " << layers;
     if (wendland && l + 1 < layers - 2) {
@@ -79,10 +88,12 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, HydrostaticTank, testing::Values("cubic_spline", "wendland_c2"),
-                         [](const testing::TestParamInfo<const char*>& kernel) {
-                           return std::string(kernel.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Kernels, HydrostaticTank,
+    testing::Values(TankCase{"cubic_spline", "cubic_spline", "absolute"},
+                    TankCase{"wendland_c2", "wendland_c2", "absolute"},
+                    TankCase{"cubic_spline_hydrostatic_reference", "cubic_spline", "hydrostatic"}),
+    [](const testing::TestParamInfo<TankCase>& c) { return std::string(c.param.name); });
 
 }  // namespace
 }  // namespace wake
