@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "runner/json_reader.h"
@@ -31,7 +31,7 @@ void readFluid(JsonReader r, SphParameters& p) {
       r.choice("pressure_reference", "absolute", {"absolute", "hydrostatic"}) == "hydrostatic";
   // Resolved against the tank and the liquid blocks in resolveHydrostaticReference.
   p.still_surface_z = r.has("still_surface_z") ? r.number("still_surface_z", 0.0)
-                                                : std::numeric_limits<double>::quiet_NaN();
+                                               : std::numeric_limits<double>::quiet_NaN();
   r.rejectUnknownKeys();
 }
 
@@ -359,8 +359,8 @@ void resolveHydrostaticReference(SceneConfig& s) {
   }
   if (!(p.still_surface_z >= s.tank.min.z && p.still_surface_z <= s.tank.max.z))
     throw SceneError(s.file, "fluid.still_surface_z",
-                     "must lie in the tank's height range [" + std::to_string(s.tank.min.z) +
-                         ", " + std::to_string(s.tank.max.z) + "] m");
+                     "must lie in the tank's height range [" + std::to_string(s.tank.min.z) + ", " +
+                         std::to_string(s.tank.max.z) + "] m");
   fluid["still_surface_z"] = p.still_surface_z;
 }
 

@@ -80,8 +80,7 @@ void computePressureViscosityForces(SimulationState& state) {
     // Gravity, and with the hydrostatic reference its pressure's exact gradient below the still
     // surface, -grad p_ref / rho_i = -(rho0 / rho_i) g: the two nearly cancel in still water.
     Vec3 a = prm.gravity;
-    if (referenced && xi.z < prm.still_surface_z)
-      a -= prm.gravity * (prm.rest_density / rho_i);
+    if (referenced && xi.z < prm.still_surface_z) a -= prm.gravity * (prm.rest_density / rho_i);
     // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
     // pair costs one division instead of three; this reassociates the sums at round-off level.
     for (std::uint32_t j : state.fluid_neighbours.of(i)) {
