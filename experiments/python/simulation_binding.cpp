@@ -242,7 +242,9 @@ read the property again afterwards; a view taken before must not be used.)");
         return d;
       },
       "The liquid's energy after the last step, J: kinetic, gravitational (zero at z = 0), "
-      "internal (Tait), wall_internal (ghost boundary pressure) and total (sph/energy_budget.h).");
+      "internal (Tait), wall_internal (ghost boundary pressure) and total (sph/energy_budget.h). "
+      "With fluid.pressure_reference hydrostatic the total is not conserved (its body force is "
+      "not the gradient of these energies).");
   c.def_property_readonly(
       "relaxation",
       [](const PySimulation& s) {

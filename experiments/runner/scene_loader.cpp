@@ -348,11 +348,7 @@ void resolveHydrostaticReference(SceneConfig& s) {
   if (p.gravity.x != 0.0 || p.gravity.y != 0.0 || !(p.gravity.z < 0.0))
     throw SceneError(s.file, "fluid.pressure_reference",
                      "\"hydrostatic\" needs fluid.gravity along -z, (0, 0, g) with g < 0");
-  if (std::isnan(p.still_surface_z)) {
-    if (s.liquid_blocks.empty())
-      throw SceneError(s.file, "fluid.still_surface_z",
-                       "is required with pressure_reference \"hydrostatic\" when the scene has "
-                       "no liquid_blocks");
+  if (std::isnan(p.still_surface_z)) {  // readLiquidBlocks requires at least one block
     p.still_surface_z = -std::numeric_limits<double>::infinity();
     for (const LiquidBlock& b : s.liquid_blocks)
       p.still_surface_z = std::max(p.still_surface_z, b.max.z);

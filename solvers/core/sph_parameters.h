@@ -12,7 +12,8 @@ namespace wake {
 // - kGhost (default): P_b = p_b / rho_b^2 with b's own density rho_b = kappa_b sum_j m_j W_bj
 //   and p_b = max(Tait(rho_b), 0) (sph/boundary_pressure.h). The force is then the gradient of
 //   the liquid's and the walls' internal energy (variational SPH, Monaghan 2005 Sec. 3.4;
-//   Bonet & Lok 1999): energy is conserved, and a resting column gets the hydrostatic pressure.
+//   Bonet & Lok 1999): energy is conserved (not with hydrostatic_reference below, whose body
+//   force is not that gradient), and a resting column gets the hydrostatic pressure.
 // - kMirrored: P_b = p_i / rho0^2 (pressure mirroring, p_b = p_i, rho_b = rho0). Not the
 //   gradient of any energy: measured to feed a resting tank at low viscosity until it blows up.
 // - kAkinci: P_b = 0 (Akinci et al. 2012 Eq. 10 as printed). Conserves energy, but a resting

@@ -26,8 +26,10 @@ struct SimulationState;
 class Pipeline;
 
 struct StartRelaxationReport {
-  std::int64_t steps = 0;               // SPH steps taken
-  double released_energy = 0.0;         // J, drop of gravitational + internal energy
+  std::int64_t steps = 0;  // SPH steps taken
+  // J, drop of gravitational + internal energy (what the damping took out; with the hydrostatic
+  // pressure reference also the reference body force's work, so it can be negative)
+  double released_energy = 0.0;
   double final_max_speed = 0.0;         // m/s, of the last settling step, before the reset
   double final_max_acceleration = 0.0;  // m/s^2, of the last force evaluation: how far from rest
 };

@@ -81,6 +81,12 @@ TEST(SceneLoader, HydrostaticPressureReferenceResolvesItsStillSurface) {
   doc["fluid"]["still_surface_z"] = 0.4;
   s = parseScene(doc, "scene.json");
   EXPECT_DOUBLE_EQ(s.sph.still_surface_z, 0.4);
+  EXPECT_EQ(s.resolved["fluid"]["still_surface_z"], 0.4);
+
+  nlohmann::json upwards = doc;  // gravity along +z has no hydrostatic pressure below a surface
+  upwards["fluid"]["gravity"] = {0.0, 0.0, 9.81};
+  const std::string missing = errorOf(upwards);
+  EXPECT_NE(missing.find("'fluid.pressure_reference'"), std::string::npos) << missing;
 
   doc["fluid"]["still_surface_z"] = 1.5;  // above the tank (0-1 m)
   std::string e = errorOf(doc);

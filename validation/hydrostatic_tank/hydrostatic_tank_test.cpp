@@ -10,7 +10,9 @@
 // bounds: each layer within 10 %, and the mean of each two adjacent layers within 2.5 % (measured
 // at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010). A third run has the
 // pressure force on p - p_ref (fluid.pressure_reference "hydrostatic"): the pressure itself must
-// still carry the weight, to the spline's 5 %.
+// still carry the weight, to the spline's 5 % (measured 0.978-1.009). That run guards against harm
+// (a wrong sign or level of the body force shifts every layer); what the reference changes, the
+// background pressure's rigidity, is shown by tests/wake/frozen_filament_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
