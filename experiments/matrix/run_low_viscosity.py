@@ -159,19 +159,19 @@ def main(argv: list[str] | None = None) -> int:
     doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure, a.relaxation, a.damping, a.kernel,
                          a.support_ratio, a.pressure_reference)
     end = a.time if a.time else doc["time"]["end_time"]
+    kernel = doc["discretisation"].get("kernel", "cubic_spline")
     if a.every_step:
         r = run_every_step(doc, end, a.threads)
         speeds = r["per_second_max_speed"]
-        print(f"{a.scene} alpha {a.alpha}, kernel {doc['discretisation'].get('kernel', 'cubic_spline')}: "
-              f"{r['status']}; settling {r['relaxation']}")
+        print(f"{a.scene} alpha {a.alpha}, kernel {kernel}: {r['status']}; settling {r['relaxation']}")
         print("max speed per second (m/s):", " ".join(f"{v:.3f}" for v in speeds))
         print(f"max after the first second {max(speeds[1:], default=float('nan')):.4f} m/s; total energy "
               f"spread {r['energy_spread']:.4f} J; final kinetic energy {r['final_kinetic']:.4f} J")
         return 0 if r["status"] == "completed" else 1
     marks = [float(m) for m in a.front.split(",")] if a.front else []
     r = run(doc, end, a.threads, interval=FRONT_INTERVAL if marks else 0.5)
-    print(f"{a.scene} alpha {a.alpha}{' fine' if a.fine else ''}, kernel "
-          f"{doc['discretisation'].get('kernel', 'cubic_spline')}: {r['status']}; {r['liquid']} liquid particles")
+    print(f"{a.scene} alpha {a.alpha}{' fine' if a.fine else ''}, kernel {kernel}: {r['status']}; "
+          f"{r['liquid']} liquid particles")
     every = int(round(0.5 / FRONT_INTERVAL)) if marks else 1  # print every 0.5 s either way
     print("max speed (t s: m/s):",
           " ".join(f"{t:.1f}: {v:.2f}" for t, v in r["max_speed"][every - 1::every]))

@@ -328,10 +328,6 @@ void readChannel(JsonReader r, SceneConfig& s) {
   s.flow_velocity = {c.speed, 0.0, 0.0};
 }
 
-}  // namespace
-
-namespace {
-
 // fluid.pressure_reference "hydrostatic" needs gravity along -z, and a still surface inside the
 // tank: fluid.still_surface_z, by default the top of the highest liquid block.
 void resolveHydrostaticReference(SceneConfig& s) {

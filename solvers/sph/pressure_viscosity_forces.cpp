@@ -32,9 +32,8 @@ void computePressureViscosityForces(SimulationState& state) {
   // p / rho^2 once per particle instead of once per pair: the same value, a division less.
   std::vector<double> pressure_term(f.size());
   // p_ref of fluid.pressure_reference "hydrostatic" (core/sph_parameters.h), 0 otherwise.
-  const double ref_weight =
-      prm.hydrostatic_reference ? -prm.rest_density * prm.gravity.z : 0.0;  // rho0 |g|, Pa/m
   const bool referenced = prm.hydrostatic_reference;
+  const double ref_weight = -prm.rest_density * prm.gravity.z;  // rho0 |g|, Pa/m
   const auto reference = [&](const Vec3& x) {
     return referenced ? ref_weight * std::max(prm.still_surface_z - x.z, 0.0) : 0.0;
   };

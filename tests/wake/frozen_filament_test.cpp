@@ -189,14 +189,16 @@ TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
   EXPECT_GT(accumulated.all, 10.0 * replaced.all);
 }
 
-// The share of the ring's flow the liquid carries: sum_i v_i . u'_i / sum_i u'_i . u'_i over all
-// liquid (1: the total velocity holds u' in full; 0: the SPH part cancels it; the weight u'^2
-// puts the measure where the ring acts).
-double keptShare(const SimulationState& s) {
+// The share of a flow u the liquid carries: sum_i v_i . u_i / sum_i u_i . u_i over all liquid,
+// u_i = u_of(i) (1: the velocity holds u in full; 0: none of it; the weight u^2 puts the measure
+// where the ring acts). 0 when u is 0 everywhere.
+template <typename FlowOf>
+double shareOf(const FluidParticles& f, FlowOf u_of) {
   double vu = 0.0, uu = 0.0;
-  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
-    vu += dot(s.fluid.velocity[i], s.fluid.induced_velocity[i]);
-    uu += squaredNorm(s.fluid.induced_velocity[i]);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const Vec3 u = u_of(i);
+    vu += dot(f.velocity[i], u);
+    uu += squaredNorm(u);
   }
   return uu > 0.0 ? vu / uu : 0.0;
 }
@@ -234,7 +236,8 @@ double keptShareAfter(int steps, const TankSetting& tank) {
   const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
   Simulation sim(openTank(tank), "frozen_ring", registryWith(ring), 2);
   for (int k = 0; k < steps; ++k) sim.step();
-  return keptShare(sim.state());
+  const FluidParticles& f = sim.state().fluid;
+  return shareOf(f, [&](std::size_t i) { return f.induced_velocity[i]; });
 }
 
 // Issue 17, item 1: u' survives the SPH step. A ring resolved by the particles (resolvedRing:
@@ -287,13 +290,7 @@ double resolvedShareAfter(int steps, const TankSetting& tank) {
     u0_by_id.at(f.id[i]) = u0[i];
   }
   for (int k = 0; k < steps; ++k) sim.step();
-  double vu = 0.0, uu = 0.0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const Vec3 u = u0_by_id.at(f.id[i]);
-    vu += dot(f.velocity[i], u);
-    uu += squaredNorm(u);
-  }
-  return vu / uu;
+  return shareOf(f, [&](std::size_t i) { return u0_by_id.at(f.id[i]); });
 }
 
 // Without gravity the resolved ring's flow decays under the artificial viscosity alone (measured
