@@ -14,7 +14,7 @@ and obstacle spacing, the support radius and time.max_dt (8x the liquid particle
 --boundary-pressure picks fluid.boundary_pressure (ghost, mirrored, akinci); --kernel the
 discretisation.kernel (cubic_spline, wendland_c2) and --support-ratio R the support radius R
 spacings (applied after --fine); --pressure-reference the fluid.pressure_reference (absolute,
-hydrostatic); --relaxation S sets
+hydrostatic) and --still-surface-z its level (m); --relaxation S sets
 time.relaxation_time (S seconds of settling the start lattice before t = 0) and --damping G its
 time.relaxation_damping (1/s); --every-step takes the maximum speed of every step and prints its
 maximum per second of simulated time, the total energy's spread (sampled every 50 steps) and the
@@ -42,7 +42,8 @@ SCENES = ROOT / "experiments" / "scenes"
 def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str | None,
                    relaxation: float = 0.0, damping: float | None = None,
                    kernel: str | None = None, support_ratio: float | None = None,
-                   pressure_reference: str | None = None) -> dict:
+                   pressure_reference: str | None = None,
+                   still_surface_z: float | None = None) -> dict:
     doc = copy.deepcopy(json.loads((SCENES / f"{name}.json").read_text()))
     if relaxation > 0:
         doc["time"]["relaxation_time"] = relaxation
@@ -56,6 +57,8 @@ def scene_document(name: str, alpha: float, fine: bool, boundary_pressure: str |
         doc["discretisation"]["kernel"] = kernel
     if pressure_reference:
         doc["fluid"]["pressure_reference"] = pressure_reference
+    if still_surface_z is not None:
+        doc["fluid"]["still_surface_z"] = still_surface_z
     if support_ratio:
         d = doc["discretisation"]
         d["support_radius"] = support_ratio * d["spacing"]
@@ -146,6 +149,9 @@ def main(argv: list[str] | None = None) -> int:
                     help="discretisation.support_radius as a multiple of the spacing (the scenes: 2)")
     ap.add_argument("--pressure-reference", choices=("absolute", "hydrostatic"),
                     help="fluid.pressure_reference (default: the scene's)")
+    ap.add_argument("--still-surface-z", type=float,
+                    help="fluid.still_surface_z, m, the hydrostatic reference's level (default: one "
+                         "support radius below the liquid's top)")
     ap.add_argument("--time", type=float, help="end time, s (default: the scene's time.end_time)")
     ap.add_argument("--relaxation", type=float, default=0.0,
                     help="time.relaxation_time, s: settle the start lattice first (sph/start_relaxation.h)")
@@ -157,7 +163,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--front", help="x positions (m), comma-separated: when the front reaches each")
     a = ap.parse_args(argv)
     doc = scene_document(a.scene, a.alpha, a.fine, a.boundary_pressure, a.relaxation, a.damping, a.kernel,
-                         a.support_ratio, a.pressure_reference)
+                         a.support_ratio, a.pressure_reference, a.still_surface_z)
     end = a.time if a.time else doc["time"]["end_time"]
     kernel = doc["discretisation"].get("kernel", "cubic_spline")
     if a.every_step:

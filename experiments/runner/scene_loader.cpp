@@ -27,8 +27,10 @@ void readFluid(JsonReader r, SphParameters& p) {
   p.boundary_pressure = bp == "mirrored" ? BoundaryPressure::kMirrored
                         : bp == "akinci" ? BoundaryPressure::kAkinci
                                          : BoundaryPressure::kGhost;
-  p.hydrostatic_reference =
-      r.choice("pressure_reference", "absolute", {"absolute", "hydrostatic"}) == "hydrostatic";
+  p.pressure_reference =
+      r.choice("pressure_reference", "absolute", {"absolute", "hydrostatic"}) == "hydrostatic"
+          ? PressureReference::kHydrostatic
+          : PressureReference::kAbsolute;
   // Resolved against the tank and the liquid blocks in resolveHydrostaticReference.
   p.still_surface_z = r.has("still_surface_z") ? r.number("still_surface_z", 0.0)
                                                : std::numeric_limits<double>::quiet_NaN();
@@ -328,12 +330,15 @@ void readChannel(JsonReader r, SceneConfig& s) {
   s.flow_velocity = {c.speed, 0.0, 0.0};
 }
 
-// fluid.pressure_reference "hydrostatic" needs gravity along -z, and a still surface inside the
-// tank: fluid.still_surface_z, by default the top of the highest liquid block.
+// fluid.pressure_reference "hydrostatic" needs gravity along -z, and a level inside the tank:
+// fluid.still_surface_z, by default one support radius below the top of the highest liquid block
+// (not below the floor), so that no particle whose support reaches the still surface sees the
+// reference: where p_ref > 0 at a free surface, the negative p - p_ref of a particle with half
+// its support empty pulls it into the liquid (docs/method_choices.md "Pressure force").
 void resolveHydrostaticReference(SceneConfig& s) {
   SphParameters& p = s.sph;
   nlohmann::json& fluid = s.resolved["fluid"];
-  if (!p.hydrostatic_reference) {
+  if (p.pressure_reference != PressureReference::kHydrostatic) {
     if (!std::isnan(p.still_surface_z))
       throw SceneError(s.file, "fluid.still_surface_z",
                        "is only used with fluid.pressure_reference \"hydrostatic\"");
@@ -345,9 +350,9 @@ void resolveHydrostaticReference(SceneConfig& s) {
     throw SceneError(s.file, "fluid.pressure_reference",
                      "\"hydrostatic\" needs fluid.gravity along -z, (0, 0, g) with g < 0");
   if (std::isnan(p.still_surface_z)) {  // readLiquidBlocks requires at least one block
-    p.still_surface_z = -std::numeric_limits<double>::infinity();
-    for (const LiquidBlock& b : s.liquid_blocks)
-      p.still_surface_z = std::max(p.still_surface_z, b.max.z);
+    double top = -std::numeric_limits<double>::infinity();
+    for (const LiquidBlock& b : s.liquid_blocks) top = std::max(top, b.max.z);
+    p.still_surface_z = std::max(top - p.support_radius, s.tank.min.z);
   }
   if (!(p.still_surface_z >= s.tank.min.z && p.still_surface_z <= s.tank.max.z))
     throw SceneError(s.file, "fluid.still_surface_z",

@@ -12,13 +12,26 @@ namespace wake {
 // - kGhost (default): P_b = p_b / rho_b^2 with b's own density rho_b = kappa_b sum_j m_j W_bj
 //   and p_b = max(Tait(rho_b), 0) (sph/boundary_pressure.h). The force is then the gradient of
 //   the liquid's and the walls' internal energy (variational SPH, Monaghan 2005 Sec. 3.4;
-//   Bonet & Lok 1999): energy is conserved (not with hydrostatic_reference below, whose body
-//   force is not that gradient), and a resting column gets the hydrostatic pressure.
+//   Bonet & Lok 1999): energy is conserved (not with a PressureReference other than kAbsolute,
+//   whose body force is not that gradient), and a resting column gets the hydrostatic pressure.
 // - kMirrored: P_b = p_i / rho0^2 (pressure mirroring, p_b = p_i, rho_b = rho0). Not the
 //   gradient of any energy: measured to feed a resting tank at low viscosity until it blows up.
 // - kAkinci: P_b = 0 (Akinci et al. 2012 Eq. 10 as printed). Conserves energy, but a resting
 //   column needs about twice the hydrostatic pressure in its bottom layer.
 enum class BoundaryPressure { kGhost, kMirrored, kAkinci };
+
+// The pressure p_ref that the momentum equation's pair sums take off every pressure (they see
+// p - p_ref), its exact gradient entering instead as the body force -grad p_ref / rho_i
+// (sph/pressure_viscosity_forces.h). The continuous force is the same; what changes is the
+// background the pair sums see. The symmetric pair sum pushes each particle with about
+// -(2 p / rho) grad C (C the kernel sum of the volumes): under the full hydrostatic pressure that
+// makes the particle arrangement resist slow shear like a solid of shear modulus ~ p
+// (tests/wake/frozen_filament_test.cpp).
+// - kAbsolute (default): p_ref = 0.
+// - kHydrostatic: p_ref = rho0 |g| max(still_surface_z - z, 0), gravity along -z. Where the free
+//   surface drops below still_surface_z, p - p_ref < 0 at the surface pulls it in, so the
+//   scene loader's default level lies one support radius below the liquid's top.
+enum class PressureReference { kAbsolute, kHydrostatic };
 
 struct SphParameters {
   double rest_density = 1000.0;            // rho0, kg/m^3
@@ -39,15 +52,9 @@ struct SphParameters {
   // whole velocity, as until 2026-12-17. No effect without a wake stage (u' = 0).
   bool viscosity_on_induced = false;
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
-  // true: the momentum equation's pair sums see p - p_ref instead of p, with the still water's
-  // hydrostatic pressure p_ref(z) = rho0 |g| max(still_surface_z - z, 0) (gravity along -z), and
-  // its exact gradient enters as the body force -grad p_ref / rho_i = -rho0 g / rho_i below the
-  // still surface (sph/pressure_viscosity_forces.h). The symmetric pair sum pushes each particle
-  // with about -(2 p / rho) grad C (C the kernel sum of the volumes): under the full hydrostatic
-  // pressure that makes the particle arrangement resist slow shear like a solid of shear modulus
-  // ~ p (tests/wake/frozen_filament_test.cpp). false: the absolute pressure, as before.
-  bool hydrostatic_reference = false;
-  double still_surface_z = 0.0;  // m, the still surface's height for hydrostatic_reference
+  // What the momentum equation's pair sums see as pressure (sph/pressure_viscosity_forces.h).
+  PressureReference pressure_reference = PressureReference::kAbsolute;
+  double still_surface_z = 0.0;  // m, the level of kHydrostatic's p_ref
 };
 
 struct TimeStepParameters {

@@ -16,6 +16,14 @@ inline double approachingRate(const Vec3& vij, const Vec3& xij) {
   return vx < 0.0 ? vx : 0.0;
 }
 
+// P_b of a ghost boundary particle (core/sph_parameters.h, BoundaryPressure::kGhost) with the
+// pressure reference p_ref at its position (0 without one): p_b / rho_b^2 - p_ref / max(rho_b,
+// rho0)^2.
+inline double ghostPressureTerm(double p_b, double rho_b, double p_ref, double rho0) {
+  const double rho = std::max(rho_b, rho0);
+  return p_b / (rho_b * rho_b) - p_ref / (rho * rho);
+}
+
 }  // namespace
 
 void computePressureViscosityForces(SimulationState& state) {
@@ -32,7 +40,7 @@ void computePressureViscosityForces(SimulationState& state) {
   // p / rho^2 once per particle instead of once per pair: the same value, a division less.
   std::vector<double> pressure_term(f.size());
   // p_ref of fluid.pressure_reference "hydrostatic" (core/sph_parameters.h), 0 otherwise.
-  const bool referenced = prm.hydrostatic_reference;
+  const bool referenced = prm.pressure_reference == PressureReference::kHydrostatic;
   const double ref_weight = -prm.rest_density * prm.gravity.z;  // rho0 |g|, Pa/m
   const auto reference = [&](const Vec3& x) {
     return referenced ? ref_weight * std::max(prm.still_surface_z - x.z, 0.0) : 0.0;
@@ -44,6 +52,10 @@ void computePressureViscosityForces(SimulationState& state) {
   // (core/sph_parameters.h, BoundaryPressure): per boundary particle for kGhost, p_i / rho0^2 of
   // the liquid particle for kMirrored, nothing for kAkinci.
   // States built by hand without the "boundary pressure" stage have no ghost pressure.
+  // With the reference the ghost's term is p_b / rho_b^2 - p_ref / max(rho_b, rho0)^2: exactly
+  // (p_b - p_ref) / rho_b^2 for a ghost as dense as the liquid, bounded for one with few liquid
+  // neighbours, whose small rho_b (and p_b = 0) would make -p_ref / rho_b^2 unbounded
+  // (bunny_quick's mesh: a particle at 250 m/s after the first step).
   const bool ghost =
       prm.boundary_pressure == BoundaryPressure::kGhost && b.pressure.size() == b.size();
   const double mirror = prm.boundary_pressure == BoundaryPressure::kMirrored ? inv_rho0_sq : 0.0;
@@ -51,9 +63,10 @@ void computePressureViscosityForces(SimulationState& state) {
   const auto nb = static_cast<std::ptrdiff_t>(boundary_term.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < nb; ++k)
-    boundary_term[k] = b.density[k] > 0.0 ? (b.pressure[k] - reference(b.position[k])) /
-                                                (b.density[k] * b.density[k])
-                                          : 0.0;
+    boundary_term[k] = b.density[k] > 0.0
+                           ? ghostPressureTerm(b.pressure[k], b.density[k],
+                                               reference(b.position[k]), prm.rest_density)
+                           : 0.0;
   // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
   // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it
   // with the resolved flow's viscosity would leave -(damping of u') in v for good, a field that

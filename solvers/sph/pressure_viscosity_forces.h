@@ -11,10 +11,12 @@
 //   mirroring p_i / rho0^2, or none (Eq. 10 as printed).
 // - boundary friction, Akinci 2012 Eq. 11-13: a_i -= sum_b Psi_b Pi_ib gradW_ib with
 //   nu = alpha_b h c / (2 rho_i) and the relative velocity v_i - v_b.
-// - with SphParameters::hydrostatic_reference, every pressure above (p_i, p_j, the ghost p_b, the
-//   mirrored p_i) is taken as p - p_ref at its own particle, p_ref = rho0 |g| max(z_s - z, 0),
-//   and a_i gets -rho0 g / rho_i below z_s (the exact -grad p_ref / rho_i): the same continuous
-//   force, with the hydrostatic background out of the pair sums (core/sph_parameters.h).
+// - with SphParameters::pressure_reference kHydrostatic, every pressure above (p_i, p_j, the ghost
+//   p_b, the mirrored p_i) is taken as p - p_ref at its own particle, p_ref = rho0 |g|
+//   max(z_s - z, 0) (the ghost's p_ref over max(rho_b, rho0)^2, so that a ghost with few liquid
+//   neighbours stays bounded), and a_i gets -rho0 g / rho_i below z_s (the exact
+//   -grad p_ref / rho_i): the same continuous force, with the hydrostatic background out of the
+//   pair sums (core/sph_parameters.h).
 // h is the kernel's support radius here (the scene's alpha values are tuned for it).
 // Writes state.fluid.acceleration (overwrites).
 #pragma once

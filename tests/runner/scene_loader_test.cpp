@@ -61,12 +61,13 @@ TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
   EXPECT_NE(e.find("wendland_c2"), std::string::npos) << e;
 }
 
-// fluid.pressure_reference: absolute by default (no still surface recorded); hydrostatic takes
-// the still surface from the highest liquid block, or from fluid.still_surface_z inside the tank;
-// it needs gravity along -z, and still_surface_z alone is an error rather than ignored.
+// fluid.pressure_reference: absolute by default (no level recorded); hydrostatic takes its level
+// one support radius (0.1 m) below the highest liquid block's top but not below the floor, or
+// fluid.still_surface_z inside the tank; it needs gravity along -z, and still_surface_z alone is
+// an error rather than ignored.
 TEST(SceneLoader, HydrostaticPressureReferenceResolvesItsStillSurface) {
   SceneConfig s = parseScene(minimalScene(), "scene.json");
-  EXPECT_FALSE(s.sph.hydrostatic_reference);
+  EXPECT_EQ(s.sph.pressure_reference, PressureReference::kAbsolute);
   EXPECT_EQ(s.resolved["fluid"]["pressure_reference"], "absolute");
   EXPECT_FALSE(s.resolved["fluid"].contains("still_surface_z"));
 
@@ -74,9 +75,14 @@ TEST(SceneLoader, HydrostaticPressureReferenceResolvesItsStillSurface) {
   doc["liquid_blocks"].push_back({{"min", {0.5, 0.5, 0.0}}, {"max", {1.0, 1.0, 0.7}}});
   doc["fluid"]["pressure_reference"] = "hydrostatic";
   s = parseScene(doc, "scene.json");
-  EXPECT_TRUE(s.sph.hydrostatic_reference);
-  EXPECT_DOUBLE_EQ(s.sph.still_surface_z, 0.7);
-  EXPECT_EQ(s.resolved["fluid"]["still_surface_z"], 0.7);
+  EXPECT_EQ(s.sph.pressure_reference, PressureReference::kHydrostatic);
+  EXPECT_DOUBLE_EQ(s.sph.still_surface_z, 0.6);
+  EXPECT_DOUBLE_EQ(s.resolved["fluid"]["still_surface_z"].get<double>(), 0.6);
+
+  nlohmann::json shallow = minimalScene();  // 0.05 m of liquid: the level stops at the floor
+  shallow["liquid_blocks"][0]["max"][2] = 0.05;
+  shallow["fluid"]["pressure_reference"] = "hydrostatic";
+  EXPECT_EQ(parseScene(shallow, "scene.json").sph.still_surface_z, 0.0);
 
   doc["fluid"]["still_surface_z"] = 0.4;
   s = parseScene(doc, "scene.json");

@@ -182,16 +182,18 @@ double oracleTait(double rho, const SphParameters& p) {
 //           - sum_b Psi_b (p_i/rho_i^2 + P_b + Pi_ib) gradW_ib,
 // Pi_ij = -2 alpha h c / (rho_i + rho_j) min(v_ij.x_ij, 0) / (r^2 + 0.01 h^2) (Becker & Teschner
 // Eq. 9-10), Pi_ib the same with alpha_b h c / (2 rho_i) and v_i - v_b (Akinci Eq. 11-13), P_b by
-// the boundary pressure mode. v is v - u' unless viscosity_on_induced. With hydrostatic_reference
-// every p (liquid, ghost, mirrored) is p - rho0 |g| max(z_s - z, 0) at its own particle, and
-// a_i gets -rho0 g / rho_i below z_s. `scale` gets, per particle, |g| plus the magnitudes of all
-// terms: the scale of the sum's round-off.
+// the boundary pressure mode. v is v - u' unless viscosity_on_induced. With the hydrostatic
+// reference every p (liquid, ghost, mirrored) is p - rho0 |g| max(z_s - z, 0) at its own
+// particle, the ghost's as p_b / rho_b^2 - p_ref / max(rho_b, rho0)^2 (`unbounded_ghost`: over
+// rho_b^2), and a_i gets -rho0 g / rho_i below z_s.
+// `scale` gets, per particle, |g| plus the magnitudes of all terms: the scale of the sum's
+// round-off.
 struct Accelerations {
   std::vector<Vec3> a;
   std::vector<double> scale;
 };
 
-Accelerations oracleAccelerations(const SimulationState& s) {
+Accelerations oracleAccelerations(const SimulationState& s, bool unbounded_ghost = false) {
   const FluidParticles& f = s.fluid;
   const BoundaryParticles& b = s.boundary;
   const SphParameters& p = s.sph;
@@ -199,17 +201,16 @@ Accelerations oracleAccelerations(const SimulationState& s) {
   auto resolved = [&](std::size_t i) {
     return p.viscosity_on_induced ? f.velocity[i] : f.velocity[i] - f.induced_velocity[i];
   };
+  const bool hydrostatic = p.pressure_reference == PressureReference::kHydrostatic;
   auto reference = [&](const Vec3& x) {
-    return p.hydrostatic_reference ? rho0 * -p.gravity.z * std::max(p.still_surface_z - x.z, 0.0)
-                                   : 0.0;
+    return hydrostatic ? rho0 * -p.gravity.z * std::max(p.still_surface_z - x.z, 0.0) : 0.0;
   };
   Accelerations out{std::vector<Vec3>(f.size()), std::vector<double>(f.size())};
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double rho_i = f.density[i];
     const double p_i = f.pressure[i] - reference(f.position[i]), own = p_i / (rho_i * rho_i);
     Vec3 a = p.gravity;
-    if (p.hydrostatic_reference && f.position[i].z < p.still_surface_z)
-      a -= p.gravity * (rho0 / rho_i);
+    if (hydrostatic && f.position[i].z < p.still_surface_z) a -= p.gravity * (rho0 / rho_i);
     double scale = norm(p.gravity);
     for (std::size_t j = 0; j < f.size(); ++j) {
       const Vec3 xij = f.position[i] - f.position[j];
@@ -228,7 +229,9 @@ Accelerations oracleAccelerations(const SimulationState& s) {
       double p_b = 0.0;
       if (p.boundary_pressure == BoundaryPressure::kMirrored) p_b = p_i / (rho0 * rho0);
       if (p.boundary_pressure == BoundaryPressure::kGhost && b.density[k] > 0.0)
-        p_b = (b.pressure[k] - reference(b.position[k])) / (b.density[k] * b.density[k]);
+        p_b = b.pressure[k] / (b.density[k] * b.density[k]) -
+              reference(b.position[k]) /
+                  std::pow(unbounded_ghost ? b.density[k] : std::max(b.density[k], rho0), 2);
       const double approach = std::min(dot(resolved(i) - b.velocity[k], xib), 0.0);
       const double pi_ib = -p.boundary_viscosity_alpha * h * c / (2.0 * rho_i) * approach /
                            (squaredNorm(xib) + 0.01 * h * h);
@@ -445,16 +448,17 @@ TEST(SphStageOracle, GhostBoundaryPressureIsTheScaledLiquidSum) {
 
 // pressure_viscosity_forces.h against oracleAccelerations, for the three boundary pressure modes,
 // and with a wake's u' on every other particle (the viscosity acting on v - u', or on v when
-// viscosity_on_induced). Negative pressures are kept (no clamp), so both signs enter the sums.
-// Moving one particle by 1e-9 h must show in the comparison.
+// viscosity_on_induced). Negative pressures are kept (clamp_negative_pressure false), so both signs
+// enter the sums. Moving one particle by 1e-9 h must show in the comparison.
 TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
   struct Case {
     BoundaryPressure mode;
     const char* name;
     bool induced, on_induced;
     KernelShape shape = KernelShape::kCubicSpline;
-    bool hydrostatic_reference = false;
+    PressureReference reference = PressureReference::kAbsolute;
   };
+  const auto kHydrostatic = PressureReference::kHydrostatic;
   double worst = 0.0;
   for (const Case c :
        {Case{BoundaryPressure::kAkinci, "akinci", false, false},
@@ -466,22 +470,22 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
         Case{BoundaryPressure::kAkinci, "akinci, Wendland C2", false, false,
              KernelShape::kWendlandC2},
         Case{BoundaryPressure::kGhost, "ghost, hydrostatic reference", true, false,
-             KernelShape::kCubicSpline, true},
+             KernelShape::kCubicSpline, kHydrostatic},
         Case{BoundaryPressure::kMirrored, "mirrored, hydrostatic reference", false, false,
-             KernelShape::kCubicSpline, true},
+             KernelShape::kCubicSpline, kHydrostatic},
         Case{BoundaryPressure::kAkinci, "akinci, hydrostatic reference", false, false,
-             KernelShape::kWendlandC2, true}}) {
+             KernelShape::kWendlandC2, kHydrostatic}}) {
     SphParameters params = stageParameters(c.shape);
     params.boundary_pressure = c.mode;
     params.clamp_negative_pressure = false;
     params.viscosity_on_induced = c.on_induced;
     auto state = makeState(params, true);
-    if (c.hydrostatic_reference) {
+    state->sph.pressure_reference = c.reference;
+    if (c.reference == kHydrostatic) {
       // The still surface through the block, so that the liquid lies on both sides of it.
       std::vector<double> z;
       for (const Vec3& x : state->fluid.position) z.push_back(x.z);
       std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
-      state->sph.hydrostatic_reference = true;
       state->sph.still_surface_z = z[z.size() / 2] + 0.3 * kSpacing;
     }
     BoundaryParticles& b = state->boundary;
@@ -501,11 +505,21 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
                 c.induced, c.on_induced, error);
     EXPECT_LT(error, kMixedSumTolerance);
     worst = std::max(worst, error);
-    if (c.hydrostatic_reference) {  // the reference changes the sums: they are not the plain ones
-      state->sph.hydrostatic_reference = false;
+    if (c.reference == kHydrostatic && c.mode == BoundaryPressure::kGhost) {
+      std::size_t bounded = 0;  // ghosts thinner than the liquid under the level
+      for (std::size_t k = 0; k < b.size(); ++k)
+        bounded += b.density[k] > 0.0 && b.density[k] < state->sph.rest_density &&
+                   b.position[k].z < state->sph.still_surface_z;
+      std::printf("ghosts with a bounded reference term: %zu of %zu\n", bounded, b.size());
+      EXPECT_GT(bounded, 10u);
+      EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state, true)),
+                100.0 * kMixedSumTolerance);
+    }
+    if (c.reference != PressureReference::kAbsolute) {  // the reference changes the sums
+      state->sph.pressure_reference = PressureReference::kAbsolute;
       EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state)),
                 100.0 * kMixedSumTolerance);
-      state->sph.hydrostatic_reference = true;
+      state->sph.pressure_reference = c.reference;
     }
 
     const Vec3 kept = f.position[5];

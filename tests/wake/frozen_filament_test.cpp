@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 
@@ -206,11 +207,13 @@ double shareOf(const FluidParticles& f, FlowOf u_of) {
 // hydrostatic_quick's tank (0.6 x 0.6 m, 0.5 m deep, 11,520 particles at 0.025 m) with gravity g
 // (m/s^2, downwards), the artificial viscosity on v - u' (the default) or on v, and the pressure
 // force on the absolute pressure (the default) or on p - p_ref (fluid.pressure_reference
-// "hydrostatic", the still surface at the block's top, 0.5 m).
+// "hydrostatic") with its level at `level` (m; NaN: the loader's default, one support radius,
+// 0.05 m, below the block's top, 0.5 m).
 struct TankSetting {
   double g = 9.81;
   bool viscosity_on_induced = false;
   bool hydrostatic_reference = false;
+  double level = 0.5;
 };
 
 SceneConfig openTank(const TankSetting& t) {
@@ -218,6 +221,7 @@ SceneConfig openTank(const TankSetting& t) {
   doc["fluid"]["gravity"] = {0.0, 0.0, -t.g};
   doc["fluid"]["viscosity_on_induced"] = t.viscosity_on_induced;
   doc["fluid"]["pressure_reference"] = t.hydrostatic_reference ? "hydrostatic" : "absolute";
+  if (t.hydrostatic_reference && !std::isnan(t.level)) doc["fluid"]["still_surface_z"] = t.level;
   return parseScene(doc, test::scenePath("hydrostatic_quick"));
 }
 
@@ -255,23 +259,29 @@ double keptShareAfter(int steps, const TankSetting& tank) {
 //   volumes), and a particle arrangement that u' shears is pulled back as by a shear modulus of
 //   order p. Particle shifting (Lind et al. 2012 with Sun et al. 2017's anti-clustering term,
 //   A = 0.01) did not change the loss; the pressure-difference form was unstable at the surface.
-// - Under gravity with fluid.pressure_reference "hydrostatic" (the pair sums see p - p_ref, whose
-//   background is the dynamic pressure only): measured 0.842 after 1,000 steps.
+// - Under gravity with fluid.pressure_reference "hydrostatic" at the still surface (the pair sums
+//   see p - p_ref, whose background is the dynamic pressure only): measured 0.844 after 1,000
+//   steps. At the loader's default level, one support radius (0.05 m) lower, 0.260: the 490 Pa
+//   left in the pair sums below it stiffen the arrangement again (the absolute pressure has
+//   2,450 Pa at the ring's depth), so a slow eddy needs the whole background out.
 TEST(FrozenFilament, HeldRingKeepsItsFlowWithoutBackgroundPressure) {
   const double kept = keptShareAfter(kSteps, {.g = 0.0});
   const double damped = keptShareAfter(kSteps, {.g = 0.0, .viscosity_on_induced = true});
   const double referenced = keptShareAfter(kSteps, {.hydrostatic_reference = true});
+  const double lower = keptShareAfter(
+      kSteps, {.hydrostatic_reference = true, .level = std::numeric_limits<double>::quiet_NaN()});
   const double absolute = keptShareAfter(300, {});
   std::printf(
       "share of the ring's flow kept after %d steps: without gravity %.3f (viscosity on v: %.3f); "
-      "under gravity with the hydrostatic reference %.3f; under gravity with the absolute "
-      "pressure %.3f after 300 steps\n",
-      kSteps, kept, damped, referenced, absolute);
+      "under gravity with the hydrostatic reference at the surface %.3f, at the default level "
+      "%.3f; under gravity with the absolute pressure %.3f after 300 steps\n",
+      kSteps, kept, damped, referenced, lower, absolute);
   EXPECT_GE(kept, 0.8);
   EXPECT_LE(kept, 1.1);  // the SPH part does not add to u' either
   EXPECT_LT(damped, kept - 0.1);
   EXPECT_GE(referenced, 0.8);
   EXPECT_LE(referenced, 1.1);
+  EXPECT_LT(lower, referenced - 0.2);     // the background left above the level matters
   EXPECT_LT(absolute, referenced - 0.2);  // the option changes what it claims to change
 }
 
@@ -297,7 +307,7 @@ double resolvedShareAfter(int steps, const TankSetting& tank) {
 // 0.802 after 600 steps, 0.4 s: alpha = 0.02 acts as nu = alpha h c / 10 = 3e-3 m^2/s, sqrt(nu t)
 // = 0.7 spacings of core growth); under gravity with the absolute pressure it is gone by 0.27 s
 // and reverses (0.327 at 300 steps, -0.315 at 600), the held ring's loss: the background-pressure
-// rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.751 after 600 steps.
+// rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.749 after 600 steps.
 TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutBackgroundPressure) {
   const double without_gravity = resolvedShareAfter(600, {.g = 0.0});
   const double referenced = resolvedShareAfter(600, {.hydrostatic_reference = true});

@@ -8,11 +8,20 @@
 // in layers 0-13): the symmetric pressure gradient reaches only the layers l +- 1 within h, so an
 // odd-even pattern carries no net force; with the spline it stays within the 5 %. Wendland's
 // bounds: each layer within 10 %, and the mean of each two adjacent layers within 2.5 % (measured
-// at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010). A third run has the
-// pressure force on p - p_ref (fluid.pressure_reference "hydrostatic"): the pressure itself must
-// still carry the weight, to the spline's 5 % (measured 0.978-1.009). That run guards against harm
-// (a wrong sign or level of the body force shifts every layer); what the reference changes, the
-// background pressure's rigidity, is shown by tests/wake/frozen_filament_test.cpp.
+// at most 1.4 %); the spline's: each layer within 5 % (measured 0.969-1.010). Two more runs have
+// the pressure force on p - p_ref (fluid.pressure_reference "hydrostatic"); they guard against
+// harm (a wrong sign or level of the body force shifts every layer), while what the reference
+// changes, the background pressure's rigidity, is shown by tests/wake/frozen_filament_test.cpp:
+// - with the level at the still surface (0.5 m) the pressure itself must still carry the weight,
+//   to the spline's 5 % (measured 0.979-1.009);
+// - with the loader's default level one support radius lower (0.45 m) every layer's pressure
+//   exceeds rho0 g depth by about the same amount: measured 21-67 Pa, mean 53 Pa (1.4 % at the
+//   floor, 7.5 % in the top asserted layer). The pair sums cannot follow p_ref's kink at the
+//   level: across it their sum of the kinked p_ref differs from its exact gradient, the
+//   difference pushes down on the layers there, and the pressure below carries it as a uniform
+//   offset (about rho0 g h / 10), which exerts no force. So the bounds: the layers' mean excess
+//   below rho0 g h / 4, and each layer's excess within 49 Pa of that mean (1 % of rho0 g times
+//   the liquid's 0.5 m).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,6 +42,7 @@ struct TankCase {
   const char* name;
   const char* kernel;
   const char* pressure_reference;
+  double level = -1.0;  // m, fluid.still_surface_z; < 0: the loader's default
 };
 
 class HydrostaticTank : public testing::TestWithParam<TankCase> {};
@@ -41,6 +51,7 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["discretisation"]["kernel"] = GetParam().kernel;
   doc["fluid"]["pressure_reference"] = GetParam().pressure_reference;
+  if (GetParam().level >= 0.0) doc["fluid"]["still_surface_z"] = GetParam().level;
   const SceneConfig scene = parseScene(doc, test::scenePath("hydrostatic_quick"));
   const double s = scene.sph.spacing, rho0 = scene.sph.rest_density, g = -scene.sph.gravity.z;
   const LiquidBlock block = scene.liquid_blocks.at(0);
@@ -77,10 +88,26 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   }
   ASSERT_GT(samples, 10);
   const bool wendland = scene.sph.kernel_shape == KernelShape::kWendlandC2;
+  // With the level below the top, the excess p - rho0 g depth (Pa) is bounded as a uniform offset.
+  const bool below = scene.sph.pressure_reference == PressureReference::kHydrostatic &&
+                     scene.sph.still_surface_z < block.max.z;
+  double mean_excess = 0.0;
+  for (int l = 0; l < layers - 2; ++l)
+    mean_excess += (ratio_sum[l] / samples - 1.0) * rho0 * g * depth[l] / (layers - 2);
+  if (below) {
+    std::printf("%s: mean excess over rho0 g depth %.1f Pa\n", GetParam().name, mean_excess);
+    EXPECT_LT(std::abs(mean_excess), 0.25 * rho0 * g * scene.sph.support_radius);
+  }
   for (int l = 0; l < layers - 2; ++l) {
     const double ratio = ratio_sum[l] / samples;
     RecordProperty("layer_" + std::to_string(l), std::to_string(ratio));
     std::printf("%s, layer %2d: p / (rho0 g depth) = %.4f\n", GetParam().name, l, ratio);
+    if (below) {
+      const double excess = (ratio - 1.0) * rho0 * g * depth[l];
+      EXPECT_NEAR(excess, mean_excess, 0.01 * rho0 * g * (block.max.z - block.min.z))
+          << "layer " << l << " (0 = bottom) of " << layers;
+      continue;
+    }
     EXPECT_NEAR(ratio, 1.0, wendland ? 0.10 : 0.05)
         << "layer " << l << " (0 = bottom) of " << layers;
     if (wendland && l + 1 < layers - 2) {
@@ -90,12 +117,16 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Kernels, HydrostaticTank,
-    testing::Values(TankCase{"cubic_spline", "cubic_spline", "absolute"},
-                    TankCase{"wendland_c2", "wendland_c2", "absolute"},
-                    TankCase{"cubic_spline_hydrostatic_reference", "cubic_spline", "hydrostatic"}),
-    [](const testing::TestParamInfo<TankCase>& c) { return std::string(c.param.name); });
+INSTANTIATE_TEST_SUITE_P(Kernels, HydrostaticTank,
+                         testing::Values(TankCase{"cubic_spline", "cubic_spline", "absolute"},
+                                         TankCase{"wendland_c2", "wendland_c2", "absolute"},
+                                         TankCase{"cubic_spline_hydrostatic_reference",
+                                                  "cubic_spline", "hydrostatic", 0.5},
+                                         TankCase{"cubic_spline_hydrostatic_reference_below",
+                                                  "cubic_spline", "hydrostatic"}),
+                         [](const testing::TestParamInfo<TankCase>& c) {
+                           return std::string(c.param.name);
+                         });
 
 }  // namespace
 }  // namespace wake

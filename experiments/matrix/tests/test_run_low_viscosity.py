@@ -38,6 +38,10 @@ def test_fine_halves_every_length_and_alpha_is_set_on_both_terms():
     referenced = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None,
                                                   pressure_reference="hydrostatic")
     assert referenced["fluid"]["pressure_reference"] == "hydrostatic"
+    assert "still_surface_z" not in referenced["fluid"]  # the loader's default level
+    level = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None,
+                                             pressure_reference="hydrostatic", still_surface_z=0.5)
+    assert level["fluid"]["still_surface_z"] == 0.5
     wide = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, True, None, support_ratio=2.5)
     assert wide["discretisation"]["support_radius"] == pytest.approx(2.5 * wide["discretisation"]["spacing"])
 
