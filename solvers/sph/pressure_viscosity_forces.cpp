@@ -16,14 +16,6 @@ inline double approachingRate(const Vec3& vij, const Vec3& xij) {
   return vx < 0.0 ? vx : 0.0;
 }
 
-// P_b of a ghost boundary particle (core/sph_parameters.h, BoundaryPressure::kGhost) with the
-// pressure reference p_ref at its position (0 without one): p_b / rho_b^2 - p_ref / max(rho_b,
-// rho0)^2.
-inline double ghostPressureTerm(double p_b, double rho_b, double p_ref, double rho0) {
-  const double rho = std::max(rho_b, rho0);
-  return p_b / (rho_b * rho_b) - p_ref / (rho * rho);
-}
-
 }  // namespace
 
 void computePressureViscosityForces(SimulationState& state) {
@@ -52,10 +44,11 @@ void computePressureViscosityForces(SimulationState& state) {
   // (core/sph_parameters.h, BoundaryPressure): per boundary particle for kGhost, p_i / rho0^2 of
   // the liquid particle for kMirrored, nothing for kAkinci.
   // States built by hand without the "boundary pressure" stage have no ghost pressure.
-  // With the reference the ghost's term is p_b / rho_b^2 - p_ref / max(rho_b, rho0)^2: exactly
-  // (p_b - p_ref) / rho_b^2 for a ghost as dense as the liquid, bounded for one with few liquid
-  // neighbours, whose small rho_b (and p_b = 0) would make -p_ref / rho_b^2 unbounded
-  // (bunny_quick's mesh: a particle at 250 m/s after the first step).
+  // With the reference the ghost's p_b - p_ref is clamped at 0, as p_b itself is: a ghost with
+  // few liquid neighbours has a small rho_b and p_b = 0, and -p_ref / rho_b^2 is unbounded as
+  // rho_b -> 0 (bunny_quick's mesh: a particle at 250 m/s after the first step). Bounding it as
+  // -p_ref / max(rho_b, rho0)^2 instead slowed cylinder_static_quick's channel upstream of the
+  // body to 0.89 v0 (ObstacleScenes.ChannelReachesSteadyStateAroundTheCylinder; 0.9-1.1 asserted).
   const bool ghost =
       prm.boundary_pressure == BoundaryPressure::kGhost && b.pressure.size() == b.size();
   const double mirror = prm.boundary_pressure == BoundaryPressure::kMirrored ? inv_rho0_sq : 0.0;
@@ -64,8 +57,8 @@ void computePressureViscosityForces(SimulationState& state) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < nb; ++k)
     boundary_term[k] = b.density[k] > 0.0
-                           ? ghostPressureTerm(b.pressure[k], b.density[k],
-                                               reference(b.position[k]), prm.rest_density)
+                           ? std::max(b.pressure[k] - reference(b.position[k]), 0.0) /
+                                 (b.density[k] * b.density[k])
                            : 0.0;
   // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
   // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it

@@ -13,8 +13,8 @@
 //   nu = alpha_b h c / (2 rho_i) and the relative velocity v_i - v_b.
 // - with SphParameters::pressure_reference kHydrostatic, every pressure above (p_i, p_j, the ghost
 //   p_b, the mirrored p_i) is taken as p - p_ref at its own particle, p_ref = rho0 |g|
-//   max(z_s - z, 0) (the ghost's p_ref over max(rho_b, rho0)^2, so that a ghost with few liquid
-//   neighbours stays bounded), and a_i gets -rho0 g / rho_i below z_s (the exact
+//   max(z_s - z, 0) (the ghost's p_b - p_ref clamped at 0, as p_b is, so that a ghost with few
+//   liquid neighbours stays bounded), and a_i gets -rho0 g / rho_i below z_s (the exact
 //   -grad p_ref / rho_i): the same continuous force, with the hydrostatic background out of the
 //   pair sums (core/sph_parameters.h).
 // h is the kernel's support radius here (the scene's alpha values are tuned for it).

@@ -184,8 +184,8 @@ double oracleTait(double rho, const SphParameters& p) {
 // Eq. 9-10), Pi_ib the same with alpha_b h c / (2 rho_i) and v_i - v_b (Akinci Eq. 11-13), P_b by
 // the boundary pressure mode. v is v - u' unless viscosity_on_induced. With the hydrostatic
 // reference every p (liquid, ghost, mirrored) is p - rho0 |g| max(z_s - z, 0) at its own
-// particle, the ghost's as p_b / rho_b^2 - p_ref / max(rho_b, rho0)^2 (`unbounded_ghost`: over
-// rho_b^2), and a_i gets -rho0 g / rho_i below z_s.
+// particle, the ghost's clamped at 0 as its p_b is (`unclamped_ghost`: not), and a_i gets
+// -rho0 g / rho_i below z_s.
 // `scale` gets, per particle, |g| plus the magnitudes of all terms: the scale of the sum's
 // round-off.
 struct Accelerations {
@@ -193,7 +193,7 @@ struct Accelerations {
   std::vector<double> scale;
 };
 
-Accelerations oracleAccelerations(const SimulationState& s, bool unbounded_ghost = false) {
+Accelerations oracleAccelerations(const SimulationState& s, bool unclamped_ghost = false) {
   const FluidParticles& f = s.fluid;
   const BoundaryParticles& b = s.boundary;
   const SphParameters& p = s.sph;
@@ -229,9 +229,9 @@ Accelerations oracleAccelerations(const SimulationState& s, bool unbounded_ghost
       double p_b = 0.0;
       if (p.boundary_pressure == BoundaryPressure::kMirrored) p_b = p_i / (rho0 * rho0);
       if (p.boundary_pressure == BoundaryPressure::kGhost && b.density[k] > 0.0)
-        p_b = b.pressure[k] / (b.density[k] * b.density[k]) -
-              reference(b.position[k]) /
-                  std::pow(unbounded_ghost ? b.density[k] : std::max(b.density[k], rho0), 2);
+        p_b = (unclamped_ghost ? b.pressure[k] - reference(b.position[k])
+                               : std::max(b.pressure[k] - reference(b.position[k]), 0.0)) /
+              (b.density[k] * b.density[k]);
       const double approach = std::min(dot(resolved(i) - b.velocity[k], xib), 0.0);
       const double pi_ib = -p.boundary_viscosity_alpha * h * c / (2.0 * rho_i) * approach /
                            (squaredNorm(xib) + 0.01 * h * h);
@@ -506,12 +506,14 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
     EXPECT_LT(error, kMixedSumTolerance);
     worst = std::max(worst, error);
     if (c.reference == kHydrostatic && c.mode == BoundaryPressure::kGhost) {
-      std::size_t bounded = 0;  // ghosts thinner than the liquid under the level
-      for (std::size_t k = 0; k < b.size(); ++k)
-        bounded += b.density[k] > 0.0 && b.density[k] < state->sph.rest_density &&
-                   b.position[k].z < state->sph.still_surface_z;
-      std::printf("ghosts with a bounded reference term: %zu of %zu\n", bounded, b.size());
-      EXPECT_GT(bounded, 10u);
+      std::size_t clamped = 0;  // ghosts below the reference: their clamp enters the sums
+      for (std::size_t k = 0; k < b.size(); ++k) {
+        const double ref = state->sph.rest_density * -state->sph.gravity.z *
+                           std::max(state->sph.still_surface_z - b.position[k].z, 0.0);
+        clamped += b.density[k] > 0.0 && b.pressure[k] < ref;
+      }
+      std::printf("ghosts below the reference: %zu of %zu\n", clamped, b.size());
+      EXPECT_GT(clamped, 10u);
       EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state, true)),
                 100.0 * kMixedSumTolerance);
     }

@@ -260,8 +260,8 @@ double keptShareAfter(int steps, const TankSetting& tank) {
 //   order p. Particle shifting (Lind et al. 2012 with Sun et al. 2017's anti-clustering term,
 //   A = 0.01) did not change the loss; the pressure-difference form was unstable at the surface.
 // - Under gravity with fluid.pressure_reference "hydrostatic" at the still surface (the pair sums
-//   see p - p_ref, whose background is the dynamic pressure only): measured 0.844 after 1,000
-//   steps. At the loader's default level, one support radius (0.05 m) lower, 0.260: the 490 Pa
+//   see p - p_ref, whose background is the dynamic pressure only): measured 0.854 after 1,000
+//   steps. At the loader's default level, one support radius (0.05 m) lower, 0.277: the 490 Pa
 //   left in the pair sums below it stiffen the arrangement again (the absolute pressure has
 //   2,450 Pa at the ring's depth), so a slow eddy needs the whole background out.
 TEST(FrozenFilament, HeldRingKeepsItsFlowWithoutBackgroundPressure) {
@@ -307,7 +307,7 @@ double resolvedShareAfter(int steps, const TankSetting& tank) {
 // 0.802 after 600 steps, 0.4 s: alpha = 0.02 acts as nu = alpha h c / 10 = 3e-3 m^2/s, sqrt(nu t)
 // = 0.7 spacings of core growth); under gravity with the absolute pressure it is gone by 0.27 s
 // and reverses (0.327 at 300 steps, -0.315 at 600), the held ring's loss: the background-pressure
-// rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.749 after 600 steps.
+// rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.711 after 600 steps.
 TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutBackgroundPressure) {
   const double without_gravity = resolvedShareAfter(600, {.g = 0.0});
   const double referenced = resolvedShareAfter(600, {.hydrostatic_reference = true});

@@ -13,10 +13,11 @@
 // harm (a wrong sign or level of the body force shifts every layer), while what the reference
 // changes, the background pressure's rigidity, is shown by tests/wake/frozen_filament_test.cpp:
 // - with the level at the still surface (0.5 m) the pressure itself must still carry the weight,
-//   to the spline's 5 % (measured 0.979-1.009);
+//   to the spline's 5 % (measured 0.963-1.007: the ghosts' clamp of p_b - p_ref at 0 keeps only
+//   the positive half of the walls' fluctuation);
 // - with the loader's default level one support radius lower (0.45 m) every layer's pressure
-//   exceeds rho0 g depth by about the same amount: measured 21-67 Pa, mean 53 Pa (1.4 % at the
-//   floor, 7.5 % in the top asserted layer). The pair sums cannot follow p_ref's kink at the
+//   exceeds rho0 g depth by about the same amount: measured 22-65 Pa, mean 53 Pa (1.3 % at the
+//   floor, 7.6 % in the top asserted layer). The pair sums cannot follow p_ref's kink at the
 //   level: across it their sum of the kinked p_ref differs from its exact gradient, the
 //   difference pushes down on the layers there, and the pressure below carries it as a uniform
 //   offset (about rho0 g h / 10), which exerts no force. So the bounds: the layers' mean excess
