@@ -34,7 +34,7 @@ def test_fine_halves_every_length_and_alpha_is_set_on_both_terms():
     assert "kernel" not in quick["discretisation"]  # the scene's own (the loader's default)
     wendland = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None, kernel="wendland_c2")
     assert wendland["discretisation"]["kernel"] == "wendland_c2"
-    assert "pressure_reference" not in quick["fluid"]
+    assert quick["fluid"]["pressure_reference"] == "hydrostatic"  # the scene's own, not overridden
     referenced = run_low_viscosity.scene_document("hydrostatic_quick", 0.0, False, None,
                                                   pressure_reference="hydrostatic")
     assert referenced["fluid"]["pressure_reference"] == "hydrostatic"
