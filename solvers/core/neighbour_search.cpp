@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/morton.h"
+#include "core/radius_scan.h"
 
 namespace wake {
 
@@ -72,9 +73,53 @@ void NeighbourSearch::build(std::span<const Vec3> points) {
   std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     sorted_index_[cursor[point_rank_[i]]++] = static_cast<std::uint32_t>(i);
-  sorted_points_.resize(n);
+  markOccupiedNeighbourhoods();
+  sorted_x_.resize(n);
+  sorted_y_.resize(n);
+  sorted_z_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < ni; ++k) sorted_points_[k] = points[sorted_index_[k]];
+  for (std::ptrdiff_t k = 0; k < ni; ++k) {
+    const Vec3& x = points[sorted_index_[k]];
+    sorted_x_[k] = x.x;
+    sorted_y_[k] = x.y;
+    sorted_z_[k] = x.z;
+  }
+}
+
+void NeighbourSearch::markOccupiedNeighbourhoods() {
+  // Occupancy per linear cell, then a separable dilation by one cell along x, y and z. The y and
+  // z passes OR whole rows, which the compiler vectorises, instead of 27 writes per occupied cell.
+  const std::size_t cells = zrank_of_cell_.size();
+  const auto nx = static_cast<std::size_t>(dims_[0]), ny = static_cast<std::size_t>(dims_[1]),
+             nz = static_cast<std::size_t>(dims_[2]);
+  std::vector<std::uint8_t>& a = occupied_near_;
+  std::vector<std::uint8_t>& b = dilate_scratch_;
+  a.resize(cells);
+  b.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::uint32_t r = zrank_of_cell_[c];
+    b[c] = cell_start_[r + 1] > cell_start_[r] ? 1 : 0;
+  }
+  for (std::size_t row = 0; row < cells; row += nx) {  // along x: b -> a
+    const std::uint8_t* in = b.data() + row;
+    std::uint8_t* out = a.data() + row;
+    for (std::size_t x = 0; x < nx; ++x)
+      out[x] = in[x] | (x > 0 ? in[x - 1] : 0) | (x + 1 < nx ? in[x + 1] : 0);
+  }
+  // Along y (a -> b) and then z (b -> a): row `row` ORed with the rows `step` before and after.
+  auto dilateRows = [&](const std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& out,
+                        std::size_t step, std::size_t count) {
+    for (std::size_t row = 0; row < cells; row += nx) {
+      const std::size_t along = (row / step) % count;  // once per row of nx cells
+      const std::uint8_t* mid = in.data() + row;
+      const std::uint8_t* before = along > 0 ? mid - step : mid;
+      const std::uint8_t* after = along + 1 < count ? mid + step : mid;
+      std::uint8_t* dst = out.data() + row;
+      for (std::size_t x = 0; x < nx; ++x) dst[x] = mid[x] | before[x] | after[x];
+    }
+  };
+  dilateRows(a, b, nx, ny);
+  dilateRows(b, a, nx * ny, nz);
 }
 
 void NeighbourSearch::adoptZOrder() {
@@ -84,7 +129,7 @@ void NeighbourSearch::adoptZOrder() {
 void NeighbourSearch::queryOne(const Vec3& q, std::vector<std::uint32_t>& buf,
                                std::size_t& count) const {
   std::array<int, 3> c;
-  linearCell(q, c);
+  if (!occupied_near_[linearCell(q, c)]) return;
   // Squared gap, in cell edges (= radius), between q and the cells at offset -1, 0, +1 on each
   // axis. A cell whose gap reaches the radius cannot hold a neighbour and is skipped: with cells
   // of edge h this leaves ~21 of the 27 cells on average. Points clamped into border cells lie
@@ -101,6 +146,8 @@ void NeighbourSearch::queryOne(const Vec3& q, std::vector<std::uint32_t>& buf,
   }
   constexpr double kReach = 1.0 + 1e-6;
   const double r2 = radius_ * radius_;
+  const radius_scan::SortedPoints sorted{sorted_x_.data(), sorted_y_.data(), sorted_z_.data(),
+                                         sorted_index_.data()};
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
       const double gyz = gap2[2][dz + 1] + gap2[1][dy + 1];
@@ -114,15 +161,9 @@ void NeighbourSearch::queryOne(const Vec3& q, std::vector<std::uint32_t>& buf,
         const std::uint32_t begin = cell_start_[rank];
         while (x < xb && zrank_of_cell_[row + x + 1] == rank + 1) ++x, ++rank;
         const std::uint32_t end = cell_start_[rank + 1];
-        if (count + (end - begin) > buf.size())
-          buf.resize(std::max(2 * buf.size(), count + (end - begin)));
-        // Branch-free append: write every candidate, advance only past the neighbours. The
-        // test is ~15 % true in no predictable pattern, so a branch would mispredict often.
-        std::uint32_t* dst = buf.data();
-        for (std::uint32_t k = begin; k < end; ++k) {
-          dst[count] = sorted_index_[k];
-          count += squaredNorm(sorted_points_[k] - q) < r2 ? 1 : 0;
-        }
+        if (count + (end - begin) + radius_scan::kSlack > buf.size())
+          buf.resize(std::max(2 * buf.size(), count + (end - begin) + radius_scan::kSlack));
+        count = radius_scan::appendWithin(sorted, begin, end, q.x, q.y, q.z, r2, buf.data(), count);
       }
     }
   }

@@ -3,7 +3,8 @@
 // The grid covers an axis-aligned box with cubic cells of edge >= radius; points outside the box
 // are clamped into its border cells, so they are still found (the runner reports them as faults
 // separately). build() counting-sorts the points by the Z-order rank of their cell and keeps a
-// copy of the positions in that order, so the distance tests in query() read contiguous memory.
+// copy of the coordinates in that order, one array per axis, so the distance tests in query() read
+// contiguous memory and run 8 at a time where the CPU has AVX-512 (core/radius_scan.h).
 // The sorted order doubles as the permutation the simulation uses to re-sort its particle arrays.
 //
 // Results are deterministic and independent of the thread count: each query's neighbours are
@@ -48,6 +49,7 @@ class NeighbourSearch {
 
  private:
   int linearCell(const Vec3& x, std::array<int, 3>& c) const;
+  void markOccupiedNeighbourhoods();
   // Appends the neighbours of q to buf[count..), growing buf as needed, and advances count.
   void queryOne(const Vec3& q, std::vector<std::uint32_t>& buf, std::size_t& count) const;
 
@@ -58,8 +60,12 @@ class NeighbourSearch {
   std::vector<std::uint32_t> zrank_of_cell_;  // linear cell index -> rank in Z-order
   std::vector<std::uint32_t> cell_start_;     // Z-order rank -> first sorted point, size cells+1
   std::vector<std::uint32_t> sorted_index_;   // sorted slot -> point index
-  std::vector<Vec3> sorted_points_;           // positions in sorted order
-  std::vector<std::uint32_t> point_rank_;     // scratch: cell rank of each point
+  std::vector<double> sorted_x_, sorted_y_, sorted_z_;  // coordinates in sorted order, m
+  // Linear cell index -> 1 if any point lies in the 3x3x3 block of cells around it. A query in a
+  // cell without one returns at once: most liquid particles' boundary queries, for instance.
+  std::vector<std::uint8_t> occupied_near_;
+  std::vector<std::uint8_t> dilate_scratch_;
+  std::vector<std::uint32_t> point_rank_;  // scratch: cell rank of each point
 };
 
 }  // namespace wake

@@ -96,6 +96,29 @@ TEST(NeighbourSearch, PointsOutsideTheBoxAreStillFound) {
   expectSameSets(lists, bruteForce(pts, pts, 0.1));
 }
 
+// Queries in cells whose 3x3x3 block holds no point return at once (the early-out for, e.g., the
+// liquid's boundary queries): sparse points, queries everywhere in and around the box, and a grid
+// one cell thick on an axis.
+TEST(NeighbourSearch, SparsePointsAreFoundFromEveryCell) {
+  for (const Vec3 hi : {Vec3{1, 1, 1}, Vec3{1, 0.05, 1}}) {
+    std::vector<Vec3> pts = uniformPoints(40, {0, 0, 0}, hi, 21);
+    pts.push_back({0, 0, 0});  // in the corner cells
+    pts.push_back(hi);
+    const std::vector<Vec3> queries =
+        uniformPoints(20000, Vec3{-0.2, -0.2, -0.2}, hi + Vec3{0.2, 0.2, 0.2}, 22);
+    NeighbourSearch grid({0, 0, 0}, hi, 0.1);
+    grid.build(pts);
+    NeighbourLists lists;
+    grid.query(queries, lists);
+    const auto want = bruteForce(queries, pts, 0.1);
+    expectSameSets(lists, want);
+    std::size_t empty = 0;
+    for (const auto& w : want) empty += w.empty() ? 1 : 0;
+    EXPECT_GT(empty, queries.size() / 2);  // most queries take the early-out
+    EXPECT_LT(empty, queries.size());
+  }
+}
+
 TEST(NeighbourSearch, ZOrderIsAPermutationAndAdoptingItKeepsResults) {
   std::vector<Vec3> pts = uniformPoints(3000, {0, 0, 0}, {1, 1, 1}, 9);
   NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.07);
