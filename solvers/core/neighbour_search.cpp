@@ -126,47 +126,63 @@ void NeighbourSearch::adoptZOrder() {
   std::iota(sorted_index_.begin(), sorted_index_.end(), 0u);
 }
 
-void NeighbourSearch::queryOne(const Vec3& q, std::vector<std::uint32_t>& buf,
-                               std::size_t& count) const {
-  std::array<int, 3> c;
-  if (!occupied_near_[linearCell(q, c)]) return;
-  // Squared gap, in cell edges (= radius), between q and the cells at offset -1, 0, +1 on each
-  // axis. A cell whose gap reaches the radius cannot hold a neighbour and is skipped: with cells
-  // of edge h this leaves ~21 of the 27 cells on average. Points clamped into border cells lie
-  // beyond them, on the far side from q, so the gaps stay lower bounds; the 1e-6 margin covers
-  // the rounding of the cell coordinates.
-  std::array<std::array<double, 3>, 3> gap2;
+// The points of the 3x3x3 block of cells around one cell, copied out in the order the lists give
+// them (cell rows by z, then y, then x; sorted order within a cell). Consecutive queries mostly
+// fall in the same cell (the liquid's arrays are kept in the grid's Z-order), so one copy serves
+// several queries and each query is a single contiguous vector scan instead of about 12 short
+// ones with their loop set-up and mispredicted pruning branches.
+struct NeighbourSearch::CandidateBlock {
+  int cell = -1;  // linear index of the cell the block is gathered around, -1: none yet
+  std::vector<double> x, y, z;
+  std::vector<std::uint32_t> index;
+  radius_scan::SortedPoints view() const { return {x.data(), y.data(), z.data(), index.data()}; }
+};
+
+void NeighbourSearch::gatherBlock(const std::array<int, 3>& c, int cell,
+                                  CandidateBlock& block) const {
+  block.cell = cell;
+  block.x.clear();
+  block.y.clear();
+  block.z.clear();
+  block.index.clear();
   std::array<int, 3> lo, hi;
   for (int a = 0; a < 3; ++a) {
-    const double f = (q[a] - origin_[a]) * inv_cell_;
-    const double below = std::max(f - c[a], 0.0), above = std::max(c[a] + 1 - f, 0.0);
-    gap2[a] = {below * below, 0.0, above * above};
     lo[a] = c[a] > 0 ? -1 : 0;
     hi[a] = c[a] < dims_[a] - 1 ? 1 : 0;
   }
-  constexpr double kReach = 1.0 + 1e-6;
-  const double r2 = radius_ * radius_;
-  const radius_scan::SortedPoints sorted{sorted_x_.data(), sorted_y_.data(), sorted_z_.data(),
-                                         sorted_index_.data()};
   for (int dz = lo[2]; dz <= hi[2]; ++dz) {
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
-      const double gyz = gap2[2][dz + 1] + gap2[1][dy + 1];
-      if (gyz >= kReach) continue;
-      const int xa = lo[0] < 0 && gyz + gap2[0][0] < kReach ? -1 : 0;
-      const int xb = hi[0] > 0 && gyz + gap2[0][2] < kReach ? 1 : 0;
       const int row = c[0] + dims_[0] * (c[1] + dy + dims_[1] * (c[2] + dz));
-      for (int x = xa; x <= xb; ++x) {
-        // Cells x and x+1 are often consecutive in Z-order (x even): scan them as one range.
+      for (int x = lo[0]; x <= hi[0]; ++x) {
+        // Cells x and x+1 are often consecutive in Z-order (x even): copy them as one range.
         std::uint32_t rank = zrank_of_cell_[row + x];
         const std::uint32_t begin = cell_start_[rank];
-        while (x < xb && zrank_of_cell_[row + x + 1] == rank + 1) ++x, ++rank;
+        while (x < hi[0] && zrank_of_cell_[row + x + 1] == rank + 1) ++x, ++rank;
         const std::uint32_t end = cell_start_[rank + 1];
-        if (count + (end - begin) + radius_scan::kSlack > buf.size())
-          buf.resize(std::max(2 * buf.size(), count + (end - begin) + radius_scan::kSlack));
-        count = radius_scan::appendWithin(sorted, begin, end, q.x, q.y, q.z, r2, buf.data(), count);
+        block.x.insert(block.x.end(), sorted_x_.begin() + begin, sorted_x_.begin() + end);
+        block.y.insert(block.y.end(), sorted_y_.begin() + begin, sorted_y_.begin() + end);
+        block.z.insert(block.z.end(), sorted_z_.begin() + begin, sorted_z_.begin() + end);
+        block.index.insert(block.index.end(), sorted_index_.begin() + begin,
+                           sorted_index_.begin() + end);
       }
     }
   }
+}
+
+void NeighbourSearch::queryOne(const Vec3& q, CandidateBlock& block,
+                               std::vector<std::uint32_t>& buf, std::size_t& count) const {
+  std::array<int, 3> c;
+  const int cell = linearCell(q, c);
+  if (!occupied_near_[cell]) return;
+  // Every point of the block is tested: the cells that cannot hold a neighbour of q (about 6 of
+  // 27 for cells of edge h) add no entries, so the list is the same as with pruning, and a
+  // contiguous scan of them costs less than deciding which to skip.
+  if (cell != block.cell) gatherBlock(c, cell, block);
+  const auto size = static_cast<std::uint32_t>(block.index.size());
+  if (count + size + radius_scan::kSlack > buf.size())
+    buf.resize(std::max(2 * buf.size(), count + size + radius_scan::kSlack));
+  count = radius_scan::appendWithin(block.view(), 0, size, q.x, q.y, q.z, radius_ * radius_,
+                                    buf.data(), count);
 }
 
 void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) const {
@@ -187,8 +203,9 @@ void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) 
     // Buffers only grow (queryOne doubles them), so steady state writes no zero fill: thread 0's
     // ends each call at the total size, which covers its share next time.
     std::size_t count = 0;
+    CandidateBlock block;
     for (std::size_t i = begin; i < end; ++i) {
-      queryOne(queries[i], buf, count);
+      queryOne(queries[i], block, buf, count);
       out.offsets[i + 1] = static_cast<std::uint32_t>(count);
     }
     start[t + 1] = count;

@@ -50,8 +50,12 @@ class NeighbourSearch {
  private:
   int linearCell(const Vec3& x, std::array<int, 3>& c) const;
   void markOccupiedNeighbourhoods();
-  // Appends the neighbours of q to buf[count..), growing buf as needed, and advances count.
-  void queryOne(const Vec3& q, std::vector<std::uint32_t>& buf, std::size_t& count) const;
+  struct CandidateBlock;
+  void gatherBlock(const std::array<int, 3>& c, int cell, CandidateBlock& block) const;
+  // Appends the neighbours of q to buf[count..), growing buf as needed, and advances count;
+  // block holds the candidates of the last cell queried (per thread).
+  void queryOne(const Vec3& q, CandidateBlock& block, std::vector<std::uint32_t>& buf,
+                std::size_t& count) const;
 
   Vec3 origin_;
   double radius_;
