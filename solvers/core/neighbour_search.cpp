@@ -132,7 +132,8 @@ void NeighbourSearch::adoptZOrder() {
 // several queries and each query is a single contiguous vector scan instead of about 12 short
 // ones with their loop set-up and mispredicted pruning branches.
 struct NeighbourSearch::CandidateBlock {
-  int cell = -1;  // linear index of the cell the block is gathered around, -1: none yet
+  int cell = -1;           // linear index of the cell the block is gathered around, -1: none yet
+  std::uint32_t size = 0;  // points in the block; the arrays only grow, so no fill on reuse
   std::vector<double> x, y, z;
   std::vector<std::uint32_t> index;
   radius_scan::SortedPoints view() const { return {x.data(), y.data(), z.data(), index.data()}; }
@@ -140,11 +141,10 @@ struct NeighbourSearch::CandidateBlock {
 
 void NeighbourSearch::gatherBlock(const std::array<int, 3>& c, int cell,
                                   CandidateBlock& block) const {
-  block.cell = cell;
-  block.x.clear();
-  block.y.clear();
-  block.z.clear();
-  block.index.clear();
+  // The block's runs of sorted slots: up to 27 cells, fewer where consecutive in Z-order.
+  std::array<std::uint32_t, 27> run_begin, run_end;
+  int runs = 0;
+  std::uint32_t total = 0;
   std::array<int, 3> lo, hi;
   for (int a = 0; a < 3; ++a) {
     lo[a] = c[a] > 0 ? -1 : 0;
@@ -154,19 +154,53 @@ void NeighbourSearch::gatherBlock(const std::array<int, 3>& c, int cell,
     for (int dy = lo[1]; dy <= hi[1]; ++dy) {
       const int row = c[0] + dims_[0] * (c[1] + dy + dims_[1] * (c[2] + dz));
       for (int x = lo[0]; x <= hi[0]; ++x) {
-        // Cells x and x+1 are often consecutive in Z-order (x even): copy them as one range.
+        // Cells x and x+1 are often consecutive in Z-order (x even): one run.
         std::uint32_t rank = zrank_of_cell_[row + x];
         const std::uint32_t begin = cell_start_[rank];
         while (x < hi[0] && zrank_of_cell_[row + x + 1] == rank + 1) ++x, ++rank;
         const std::uint32_t end = cell_start_[rank + 1];
-        block.x.insert(block.x.end(), sorted_x_.begin() + begin, sorted_x_.begin() + end);
-        block.y.insert(block.y.end(), sorted_y_.begin() + begin, sorted_y_.begin() + end);
-        block.z.insert(block.z.end(), sorted_z_.begin() + begin, sorted_z_.begin() + end);
-        block.index.insert(block.index.end(), sorted_index_.begin() + begin,
-                           sorted_index_.begin() + end);
+        if (end == begin) continue;
+        run_begin[runs] = begin;
+        run_end[runs++] = end;
+        total += end - begin;
       }
     }
   }
+  if (block.index.size() < total) {
+    block.x.resize(total);
+    block.y.resize(total);
+    block.z.resize(total);
+    block.index.resize(total);
+  }
+  double *bx = block.x.data(), *by = block.y.data(), *bz = block.z.data();
+  std::uint32_t* bi = block.index.data();
+  std::uint32_t k = 0;
+  for (int r = 0; r < runs; ++r) {
+    const std::uint32_t j0 = run_begin[r], len = run_end[r] - j0;
+#ifdef WAKE_RADIUS_SCAN_AVX512
+    // Runs are short (8-16 points): masked 8-wide copies instead of scalar loops or memcpy calls
+    // (a profile at 240 K particles had the gather at 11 % of the run with scalar loops).
+    for (std::uint32_t o = 0; o < len; o += 8) {
+      const std::uint32_t left = len - o;
+      const __mmask8 m = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+      _mm512_mask_storeu_pd(bx + k + o, m, _mm512_maskz_loadu_pd(m, sorted_x_.data() + j0 + o));
+      _mm512_mask_storeu_pd(by + k + o, m, _mm512_maskz_loadu_pd(m, sorted_y_.data() + j0 + o));
+      _mm512_mask_storeu_pd(bz + k + o, m, _mm512_maskz_loadu_pd(m, sorted_z_.data() + j0 + o));
+      _mm256_mask_storeu_epi32(bi + k + o, m,
+                               _mm256_maskz_loadu_epi32(m, sorted_index_.data() + j0 + o));
+    }
+#else
+    for (std::uint32_t o = 0; o < len; ++o) {
+      bx[k + o] = sorted_x_[j0 + o];
+      by[k + o] = sorted_y_[j0 + o];
+      bz[k + o] = sorted_z_[j0 + o];
+      bi[k + o] = sorted_index_[j0 + o];
+    }
+#endif
+    k += len;
+  }
+  block.cell = cell;
+  block.size = total;
 }
 
 void NeighbourSearch::queryOne(const Vec3& q, CandidateBlock& block,
@@ -178,7 +212,7 @@ void NeighbourSearch::queryOne(const Vec3& q, CandidateBlock& block,
   // 27 for cells of edge h) add no entries, so the list is the same as with pruning, and a
   // contiguous scan of them costs less than deciding which to skip.
   if (cell != block.cell) gatherBlock(c, cell, block);
-  const auto size = static_cast<std::uint32_t>(block.index.size());
+  const std::uint32_t size = block.size;
   if (count + size + radius_scan::kSlack > buf.size())
     buf.resize(std::max(2 * buf.size(), count + size + radius_scan::kSlack));
   count = radius_scan::appendWithin(block.view(), 0, size, q.x, q.y, q.z, radius_ * radius_,
@@ -218,8 +252,18 @@ void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) 
     if (t > 0) {
       const auto shift = static_cast<std::uint32_t>(start[t]);
       for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += shift;
-      std::copy(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(start[t + 1] - start[t]),
-                out.indices.begin() + static_cast<std::ptrdiff_t>(start[t]));
+    }
+    // The parts of threads 1.. go to their places in out.indices; every thread copies an equal
+    // slice of them (at 240 K particles that is ~14 MB per call, which one thread alone would
+    // copy while the others wait).
+    const std::size_t from = start[1], span = start[nt] - start[1];
+    const std::size_t lo = from + span * t / nt, hi = from + span * (t + 1) / nt;
+    for (std::size_t part = 1; part < nt; ++part) {
+      const std::size_t a = std::max(lo, start[part]), b = std::min(hi, start[part + 1]);
+      if (a < b)
+        std::copy(out.scratch[part].begin() + static_cast<std::ptrdiff_t>(a - start[part]),
+                  out.scratch[part].begin() + static_cast<std::ptrdiff_t>(b - start[part]),
+                  out.indices.begin() + static_cast<std::ptrdiff_t>(a));
     }
   }
 }
