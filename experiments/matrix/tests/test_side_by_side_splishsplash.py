@@ -1,0 +1,58 @@
+"""The side-by-side script: both scenes describe the same dam break, the peer's log is parsed,
+and this project's side runs and reports its per-stage medians (the peer is not needed)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from experiments.matrix import side_by_side_splishsplash as sbs
+from experiments.matrix.run_matrix import default_wake_run
+
+WAKE_RUN = default_wake_run()
+
+
+@pytest.mark.parametrize("size", sorted(sbs.SIZES))
+def test_both_scenes_are_the_same_dam_break(size):
+    ours = sbs.our_scene(size)
+    peer = sbs.peer_scene(size, Path("/peer/data/models/UnitBox.obj"))
+    r = peer["Configuration"]["particleRadius"]
+    assert ours["discretisation"]["spacing"] == pytest.approx(2 * r)
+    assert ours["discretisation"]["support_radius"] == pytest.approx(4 * r)
+    assert ours["time"]["dt"] == peer["Configuration"]["timeStepSize"]
+    assert ours["time"]["end_time"] == pytest.approx(sbs.STEPS * sbs.DT)
+    assert ours["fluid"]["tait_exponent"] == peer["Configuration"]["WCSPH"]["exponent"]
+    # c = sqrt(7 B / rho0) with the peer's stiffness B (Tait: p = B ((rho/rho0)^7 - 1)).
+    stiffness = peer["Configuration"]["WCSPH"]["stiffness"]
+    assert ours["fluid"]["speed_of_sound"] == pytest.approx((7 * stiffness / 1000.0) ** 0.5, rel=1e-3)
+    # The box: z up here, y up in the peer (scale x, y, z = 2, 1.5, 1).
+    box = peer["RigidBodies"][0]["scale"]
+    assert ours["tank"]["max"] == [box[0], box[2], box[1]]
+    # The column's extent on each axis (its position differs by 0.05 m along x, see the docstring).
+    block = peer["FluidBlocks"][0]
+    ext_peer = [e - s for s, e in zip(block["start"], block["end"])]
+    lo, hi = ours["liquid_blocks"][0]["min"], ours["liquid_blocks"][0]["max"]
+    ext_ours = [h - m for m, h in zip(lo, hi)]
+    assert ext_ours == pytest.approx([ext_peer[0], ext_peer[2], ext_peer[1]])
+
+
+def test_peer_log_is_parsed():
+    log = ("Number of fluid particles: 10120\n...\nAverage time: SimStep: 7.65272 ms\n"
+           "Average time: neighborhood_search: 4.63894 ms\n")
+    assert sbs.parse_peer_log(log) == {"ms": 7.65272, "search_ms": 4.63894, "liquid": 10120}
+    with pytest.raises(ValueError, match="SimStep"):
+        sbs.parse_peer_log("the simulator stopped early")
+
+
+def test_peer_is_required_unless_ours_only():
+    with pytest.raises(SystemExit):
+        sbs.main(["--sizes", "10k"])
+
+
+@pytest.mark.skipif(not WAKE_RUN.exists(), reason=f"wake-run not built at {WAKE_RUN}")
+def test_our_side_runs_and_reports_stages(capsys):
+    assert sbs.main(["--ours-only", "--sizes", "10k", "--reps", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "| 10k | 10,626 / - |" in out
+    for stage in ("neighbour search", "density", "pressure and viscosity forces"):
+        assert f"{stage}=" in out
