@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/radius_scan.h"
 #include "resting_block.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
@@ -32,6 +33,8 @@ void report(benchmark::State& st, const wake::Simulation& sim) {
   const double n = static_cast<double>(sim.state().fluid.size());
   st.counters["liquid"] = n;
   st.counters["neighbours"] = static_cast<double>(sim.state().fluid_neighbours.totalPairs()) / n;
+  // 1 where the neighbour search's distance scan runs 8-wide (AVX-512), 0 for the scalar build.
+  st.counters["avx512_scan"] = wake::radius_scan::vectorised() ? 1.0 : 0.0;
   // Seconds per particle per call (printed with an SI prefix, e.g. 350n).
   st.counters["s_per_particle"] =
       benchmark::Counter(n * static_cast<double>(st.iterations()),

@@ -193,6 +193,14 @@ struct Accelerations {
   std::vector<double> scale;
 };
 
+// The oracle's pressure reference at x (Pa): rho0 |g| max(z_s - z, 0), or 0 with the absolute
+// pressure.
+double oracleReference(const SphParameters& p, const Vec3& x) {
+  return p.pressure_reference == PressureReference::kHydrostatic
+             ? p.rest_density * -p.gravity.z * std::max(p.still_surface_z - x.z, 0.0)
+             : 0.0;
+}
+
 Accelerations oracleAccelerations(const SimulationState& s, bool unclamped_ghost = false) {
   const FluidParticles& f = s.fluid;
   const BoundaryParticles& b = s.boundary;
@@ -202,9 +210,7 @@ Accelerations oracleAccelerations(const SimulationState& s, bool unclamped_ghost
     return p.viscosity_on_induced ? f.velocity[i] : f.velocity[i] - f.induced_velocity[i];
   };
   const bool hydrostatic = p.pressure_reference == PressureReference::kHydrostatic;
-  auto reference = [&](const Vec3& x) {
-    return hydrostatic ? rho0 * -p.gravity.z * std::max(p.still_surface_z - x.z, 0.0) : 0.0;
-  };
+  auto reference = [&](const Vec3& x) { return oracleReference(p, x); };
   Accelerations out{std::vector<Vec3>(f.size()), std::vector<double>(f.size())};
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double rho_i = f.density[i];
@@ -507,11 +513,8 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
     worst = std::max(worst, error);
     if (c.reference == kHydrostatic && c.mode == BoundaryPressure::kGhost) {
       std::size_t clamped = 0;  // ghosts below the reference: their clamp enters the sums
-      for (std::size_t k = 0; k < b.size(); ++k) {
-        const double ref = state->sph.rest_density * -state->sph.gravity.z *
-                           std::max(state->sph.still_surface_z - b.position[k].z, 0.0);
-        clamped += b.density[k] > 0.0 && b.pressure[k] < ref;
-      }
+      for (std::size_t k = 0; k < b.size(); ++k)
+        clamped += b.density[k] > 0.0 && b.pressure[k] < oracleReference(state->sph, b.position[k]);
       std::printf("ghosts below the reference: %zu of %zu\n", clamped, b.size());
       EXPECT_GT(clamped, 10u);
       EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state, true)),
