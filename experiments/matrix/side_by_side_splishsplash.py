@@ -13,10 +13,11 @@ The project does not build or need the peer: --peer points at a SPHSimulator the
 The scene: a 2 x 1 x 1.5 m closed box (z up here; y up in SPlisHSPlasH), a 0.95 x 0.9 x 1.0 m
 column (against the back wall here, 0.05 m off it in the peer's scene), particle radius r = 0.021 /
 0.012 / 0.0075 m (spacing 2r, support 4r: about 10 K / 60 K / 240 K liquid particles; the peer's
-filling gives 10,120 / 59,163 / 241,428, this project's 10,626 / 59,163 / 249,480), WCSPH with Akinci boundaries, Tait exponent 7 with
-the peer's stiffness 50,000 Pa (here: speed of sound sqrt(7 B / rho0) = 18.7 m/s), dt 5e-4 s
-fixed, 200 steps, no output. Both report per-step wall time: the peer its "Average time:
-SimStep" (mean), this project the median of its steps' total_ms after the first 10.
+filling gives 10,120 / 59,163 / 241,428, this project's 10,626 / 59,163 / 249,480), WCSPH with
+Akinci boundaries, Tait exponent 7 with the peer's stiffness 50,000 Pa (here: speed of sound
+sqrt(7 B / rho0) = 18.7 m/s), dt 5e-4 s fixed, 200 steps, no output. Both report per-step wall
+time: the peer its "Average time: SimStep" (mean), this project the median of its steps' total_ms
+after the first 10.
 At 240 K the splash at the wall (a particle at 5.5 m/s at step 183, one at 11,900 m/s^2 at step
 199) exceeds this project's fixed-dt checks (dt <= 0.4 h / (c + v_max) and dt <= 0.25 sqrt(h /
 a_max)); their factors are 0.5 here (the steps computed are the same; the peer has no such check).
