@@ -1,7 +1,8 @@
 """The WCSPH dam break side by side with SPlisHSPlasH, the field's reference SPH library: the same
-box, column, spacing, support radius, Tait exponent and fixed dt in both, run alternately (peer,
-this project, peer, ...) so that both see the same machine load; medians per size; the ratio of
-this project's step to the peer's (docs/performance.md "Side by side with SPlisHSPlasH").
+box, column size, spacing, support radius, Tait exponent and fixed dt in both, run alternately
+(peer, this project, peer, ...) so that both see the same machine load; medians over repetitions
+per size; the ratio of this project's step to the peer's (docs/performance.md "Side by side with
+SPlisHSPlasH").
 
     /usr/bin/python3 -m experiments.matrix.side_by_side_splishsplash --peer PEER/bin/SPHSimulator \
         --sizes 10k 60k 240k --reps 3
@@ -11,16 +12,24 @@ The project does not build or need the peer: --peer points at a SPHSimulator the
 --peer only this project's side runs (--ours-only), which the tests use.
 
 The scene: a 2 x 1 x 1.5 m closed box (z up here; y up in SPlisHSPlasH), a 0.95 x 0.9 x 1.0 m
-column (against the back wall here, 0.05 m off it in the peer's scene), particle radius r = 0.021 /
-0.012 / 0.0075 m (spacing 2r, support 4r: about 10 K / 60 K / 240 K liquid particles; the peer's
-filling gives 10,120 / 59,163 / 241,428, this project's 10,626 / 59,163 / 249,480), WCSPH with
-Akinci boundaries, Tait exponent 7 with the peer's stiffness 50,000 Pa (here: speed of sound
-sqrt(7 B / rho0) = 18.7 m/s), dt 5e-4 s fixed, 200 steps, no output. Both report per-step wall
-time: the peer its "Average time: SimStep" (mean), this project the median of its steps' total_ms
-after the first 10.
-At 240 K the splash at the wall (a particle at 5.5 m/s at step 183, one at 11,900 m/s^2 at step
-199) exceeds this project's fixed-dt checks (dt <= 0.4 h / (c + v_max) and dt <= 0.25 sqrt(h /
-a_max)); their factors are 0.5 here (the steps computed are the same; the peer has no such check).
+column, particle radius r = 0.021 / 0.012 / 0.0075 m (spacing 2r, support 4r: about 10 K / 60 K /
+240 K liquid particles; the peer's filling gives 10,120 / 59,163 / 241,428, this project's
+10,626 / 59,163 / 249,480), WCSPH, Tait exponent 7 with the peer's stiffness 50,000 Pa (here:
+speed of sound sqrt(7 B / rho0) = 18.7 m/s), dt 5e-4 s fixed, 200 steps, no output.
+Not the same in the two (the work per step is; the flows differ in detail):
+- boundaries: here Akinci boundary particles in 2 lattice layers with the default ghost boundary
+  pressure; the peer's Akinci 2012 particles sampled on the box's surface (samplingMode 1);
+- viscosity: here artificial viscosity alpha 0.05 (liquid and walls); the peer's "Standard"
+  viscosity 0.01;
+- the column: here against the x = 0 wall and on the floor; in the peer's scene 0.05 m off its
+  wall and 0.02 m above its floor (centred across the box in both).
+Times: the peer reports the mean of its steps ("Average time: SimStep"); this project's steps
+are timed one by one, and both their median after the first 10 and their mean over all steps
+are given, with a ratio for each.
+At 240 K the splash at the wall exceeds this project's fixed-dt checks (dt <= 0.4 h / (c + v_max)
+and dt <= 0.25 sqrt(h / a_max); wake-run's fault messages: v_max 5.5 m/s at step 183, a_max
+11,900 m/s^2 at step 199, 2026-12-21); their factors are 0.5 here (the steps computed are the
+same; the peer has no such check).
 """
 from __future__ import annotations
 
@@ -41,8 +50,9 @@ from experiments.matrix.run_matrix import default_wake_run
 SIZES = {"10k": 0.021, "60k": 0.012, "240k": 0.0075}  # particle radius r, m
 STEPS = 200
 DT = 5e-4
-PEER_STEP = re.compile(r"Average time: SimStep: ([0-9.]+) ms")
-PEER_SEARCH = re.compile(r"Average time: neighborhood_search: ([0-9.]+) ms")
+NUMBER = r"([0-9.]+(?:[eE][-+]?[0-9]+)?)"
+PEER_STEP = re.compile(r"Average time: SimStep: " + NUMBER + " ms")
+PEER_SEARCH = re.compile(r"Average time: neighborhood_search: " + NUMBER + " ms")
 PEER_LIQUID = re.compile(r"Number of fluid particles: ([0-9]+)")
 
 
@@ -65,8 +75,8 @@ def our_scene(size: str) -> dict:
 
 def peer_scene(size: str, unit_box: Path) -> dict:
     """The same dam break in SPlisHSPlasH's scene format (y up): the unit box scaled to the tank,
-    its wall particles sampled on the surface (samplingMode 1), the column from the box's
-    corner."""
+    its wall particles sampled on the surface (samplingMode 1), the column 0.05 m off the x wall,
+    0.02 m above the floor and centred across the box."""
     return {
         "Configuration": {
             "particleRadius": SIZES[size], "simulationMethod": 0, "gravitation": [0, -9.81, 0],
@@ -107,7 +117,8 @@ def run_ours(wake_run: Path, size: str, work: Path, threads: int) -> dict:
         names = [str(n) for n in f["pipeline"].attrs["stage_names"]]
         stage = np.median(np.asarray(steps["stage_ms"])[10:], axis=0)
         liquid = int(np.asarray(steps["liquid_count"])[0])
-        return {"ms": float(np.median(np.asarray(steps["total_ms"])[10:])), "liquid": liquid,
+        total = np.asarray(steps["total_ms"])
+        return {"ms": float(np.median(total[10:])), "mean_ms": float(np.mean(total)), "liquid": liquid,
                 "stages": dict(zip(names, (float(v) for v in stage)))}
 
 
@@ -124,18 +135,29 @@ def run_peer(peer: Path, size: str, work: Path, threads: int) -> dict:
 
 
 def table(results: dict) -> str:
-    rows = ["| size | liquid (ours / peer) | ours, ms per step (median, range) | SPlisHSPlasH, ms per step"
-            " (median) | ratio (median of per-rep ratios, range) |", "|---|---|---|---|---|"]
+    """Markdown: per size, this project's median and mean ms per step, the peer's mean, and the
+    ratios (each the median over repetitions of the per-repetition ratio, with its range)."""
+    rows = ["| size | liquid (ours / peer) | ours, median of steps (median, range) | ours, mean of steps"
+            " | SPlisHSPlasH, mean of steps | ratio of our median to its mean | ratio of means |",
+            "|---|---|---|---|---|---|---|"]
+
+    def ratio_cell(values):
+        if not values:
+            return "-"
+        return f"{statistics.median(values):.3f} ({min(values):.3f}-{max(values):.3f})"
+
     for size, reps in results.items():
         ours = [r["ours"]["ms"] for r in reps]
-        peer = [r["peer"]["ms"] for r in reps if r.get("peer")]
-        ratio = [r["ours"]["ms"] / r["peer"]["ms"] for r in reps if r.get("peer")]
-        peer_cell = f"{statistics.median(peer):.2f}" if peer else "-"
-        ratio_cell = f"{statistics.median(ratio):.3f} ({min(ratio):.3f}-{max(ratio):.3f})" if ratio else "-"
-        peer_liquid = reps[0]["peer"]["liquid"] if reps[0].get("peer") and reps[0]["peer"]["liquid"] else None
+        ours_mean = [r["ours"]["mean_ms"] for r in reps]
+        peered = [r for r in reps if r.get("peer")]
+        peer = [r["peer"]["ms"] for r in peered]
+        peer_liquid = peered[0]["peer"]["liquid"] if peered and peered[0]["peer"]["liquid"] else None
         liquid = f"{reps[0]['ours']['liquid']:,} / " + (f"{peer_liquid:,}" if peer_liquid else "-")
-        rows.append(f"| {size} | {liquid} | {statistics.median(ours):.2f} "
-                    f"({min(ours):.2f}-{max(ours):.2f}) | {peer_cell} | {ratio_cell} |")
+        peer_cell = f"{statistics.median(peer):.2f}" if peer else "-"
+        rows.append(f"| {size} | {liquid} | {statistics.median(ours):.2f} ({min(ours):.2f}-{max(ours):.2f}) "
+                    f"| {statistics.median(ours_mean):.2f} | {peer_cell} "
+                    f"| {ratio_cell([r['ours']['ms'] / r['peer']['ms'] for r in peered])} "
+                    f"| {ratio_cell([r['ours']['mean_ms'] / r['peer']['ms'] for r in peered])} |")
     return "\n".join(rows)
 
 
@@ -159,9 +181,10 @@ def main(argv=None) -> int:
                 ours = run_ours(a.wake_run, size, work, a.threads)
                 results[size].append({"ours": ours, "peer": peer})
                 stages = " ".join(f"{k}={v:.2f}" for k, v in ours["stages"].items())
-                peer_text = (f"SPlisHSPlasH {peer['ms']:.2f} ms (neighbour search {peer['search_ms']}) | "
-                             if peer else "")
-                print(f"{size} rep {rep + 1}: {peer_text}ours {ours['ms']:.2f} ms, {ours['liquid']} liquid "
+                search = f" (neighbour search {peer['search_ms']:.2f})" if peer and peer["search_ms"] else ""
+                peer_text = f"SPlisHSPlasH {peer['ms']:.2f} ms{search} | " if peer else ""
+                print(f"{size} rep {rep + 1}: {peer_text}ours {ours['ms']:.2f} ms (mean {ours['mean_ms']:.2f}), "
+                      f"{ours['liquid']} liquid "
                       f"[{stages}]", flush=True)
     print(table(results))
     return 0

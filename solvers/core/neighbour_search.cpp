@@ -128,9 +128,11 @@ void NeighbourSearch::adoptZOrder() {
 
 // The points of the 3x3x3 block of cells around one cell, copied out in the order the lists give
 // them (cell rows by z, then y, then x; sorted order within a cell). Consecutive queries mostly
-// fall in the same cell (the liquid's arrays are kept in the grid's Z-order), so one copy serves
-// several queries and each query is a single contiguous vector scan instead of about 12 short
-// ones with their loop set-up and mispredicted pruning branches.
+// fall in the same cell (the liquid's arrays are kept in the grid's Z-order; about 6 in a row on
+// the dam breaks), so one copy serves several queries and each query is a single contiguous
+// vector scan instead of about 12 short ones with their set-up and pruning tests (dam break 60 K:
+// neighbour search 5.7 -> 4.1 ms, docs/performance.md). Queries in no particular order (wake
+// elements' sample points) gather a block for nearly every query and scan all 27 cells.
 struct NeighbourSearch::CandidateBlock {
   int cell = -1;           // linear index of the cell the block is gathered around, -1: none yet
   std::uint32_t size = 0;  // points in the block; the arrays only grow, so no fill on reuse
@@ -179,7 +181,8 @@ void NeighbourSearch::gatherBlock(const std::array<int, 3>& c, int cell,
     const std::uint32_t j0 = run_begin[r], len = run_end[r] - j0;
 #ifdef WAKE_RADIUS_SCAN_AVX512
     // Runs are short (8-16 points): masked 8-wide copies instead of scalar loops or memcpy calls
-    // (a profile at 240 K particles had the gather at 11 % of the run with scalar loops).
+    // (perf on the 240 K dam break, 2 threads: the gather at 11 % of the run with scalar loops,
+    // 9 % with these).
     for (std::uint32_t o = 0; o < len; o += 8) {
       const std::uint32_t left = len - o;
       const __mmask8 m = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
@@ -254,8 +257,8 @@ void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) 
       for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += shift;
     }
     // The parts of threads 1.. go to their places in out.indices; every thread copies an equal
-    // slice of them (at 240 K particles that is ~14 MB per call, which one thread alone would
-    // copy while the others wait).
+    // slice of them (at 240 K particles and 2 threads, ~30 neighbours each, thread 1's part is
+    // ~14 MB per call, which it alone would copy while the others wait).
     const std::size_t from = start[1], span = start[nt] - start[1];
     const std::size_t lo = from + span * t / nt, hi = from + span * (t + 1) / nt;
     for (std::size_t part = 1; part < nt; ++part) {

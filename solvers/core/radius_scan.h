@@ -1,11 +1,12 @@
 // The inner loop of the neighbour search: which of a run of candidate points lie strictly within a
-// radius of a query point. The grid hands it contiguous runs of points sorted by cell (about 12
-// runs of ~14 points per query at h = 2 spacings), so this loop is where the search spends its
-// time (87 % of it in a profile of the 60 K resting block before it was vectorised).
+// radius of a query point. The grid gathers the candidates of a query's 3x3x3 cell block into one
+// contiguous run (about 190-220 points at h = 2 spacings) and calls this once per query, so this
+// loop is where the search spends its time (87 % of it, before it was vectorised, in a perf
+// profile of bench_wcsph's 60 K neighbour stage, 1 thread, 2026-12-21).
 //
-// Two implementations that give identical lists, bit for bit: a scalar one (any x86-64 or other
-// CPU) and an AVX-512 one, 8 candidates per instruction, used when the build targets a CPU with
-// AVX-512F and VL (WAKE_NATIVE on this project's machines). Both compute the squared distance as
+// Two implementations that give identical lists, bit for bit: a scalar one (any CPU) and an
+// AVX-512 one, 8 candidates per instruction, used when the build targets a CPU with AVX-512F and VL
+// (WAKE_NATIVE on this project's machines). Both compute the squared distance as
 // fma(dz, dz, fma(dx, dx, dy * dy)) with d = p - q, so a pair at the radius is decided the same
 // way by either; the test (tests/core/radius_scan_test.cpp) checks that on lattices full of pairs
 // at exactly the radius.
@@ -35,11 +36,13 @@ struct SortedPoints {
 constexpr std::size_t kSlack = 8;
 
 inline double squaredDistance(double dx, double dy, double dz) {
-#ifdef __FP_FAST_FMA
+  // The explicit fma wherever the CPU has one (every AVX-512 CPU does; clang does not define
+  // __FP_FAST_FMA even then, so that macro alone would not do).
+#if defined(WAKE_RADIUS_SCAN_AVX512) || defined(__FMA__) || defined(__FP_FAST_FMA)
   return std::fma(dz, dz, std::fma(dx, dx, dy * dy));
 #else
-  // Without a hardware fma std::fma is a slow library call; this path is then the only one built,
-  // so the two-way agreement above is not needed.
+  // Without a hardware fma std::fma is a slow library call; the vector path is not built then,
+  // so the two-way agreement above does not arise.
   return dz * dz + (dx * dx + dy * dy);
 #endif
 }

@@ -6,8 +6,11 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
 #include <set>
+#include <tuple>
 
 #include "core/morton.h"
 
@@ -114,7 +117,9 @@ TEST(NeighbourSearch, SparsePointsAreFoundFromEveryCell) {
     expectSameSets(lists, want);
     std::size_t empty = 0;
     for (const auto& w : want) empty += w.empty() ? 1 : 0;
-    EXPECT_GT(empty, queries.size() / 2);  // most queries take the early-out
+    // The inputs exercise both kinds: most queries have no neighbour (the early return serves
+    // them when their block is empty), some have.
+    EXPECT_GT(empty, queries.size() / 2);
     EXPECT_LT(empty, queries.size());
   }
 }
@@ -143,20 +148,70 @@ TEST(NeighbourSearch, ZOrderIsAPermutationAndAdoptingItKeepsResults) {
   expectSameSets(lists, bruteForce(reordered, reordered, 0.07));
 }
 
+// 1 to 4 threads (3 and 4 oversubscribe a 2-core machine, and they are what exercises the copy
+// of several threads' parts into the lists).
 TEST(NeighbourSearch, ResultsDoNotDependOnThreadCount) {
   const std::vector<Vec3> pts = uniformPoints(5000, {0, 0, 0}, {1, 1, 1}, 13);
   NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.06);
   const int saved = omp_get_max_threads();
-  NeighbourLists one, two;
+  NeighbourLists one;
   omp_set_num_threads(1);
   grid.build(pts);
   grid.query(pts, one);
-  omp_set_num_threads(2);
-  grid.build(pts);
-  grid.query(pts, two);
+  for (int threads : {2, 3, 4}) {
+    NeighbourLists many;
+    omp_set_num_threads(threads);
+    grid.build(pts);
+    grid.query(pts, many);
+    grid.query(pts, many);  // a second call reuses the kept buffers
+    EXPECT_EQ(one.offsets, many.offsets) << threads << " threads";
+    EXPECT_EQ(one.indices, many.indices) << threads << " threads";
+  }
   omp_set_num_threads(saved);
-  EXPECT_EQ(one.offsets, two.offsets);
-  EXPECT_EQ(one.indices, two.indices);
+}
+
+// The order within each list, which the SPH sums add up in (so a change to the search that keeps
+// it keeps every result bit for bit): the query's 3x3x3 block by cell rows in z, then y, then by
+// cell along x, and within a cell by sorted slot. Checked against cells computed here from the
+// positions and slots from zOrder(), for queries in sorted order, in random order and outside the
+// box.
+TEST(NeighbourSearch, ListsComeInRowThenCellThenSlotOrder) {
+  const Vec3 lo{0, 0, 0}, hi{1.0, 0.8, 0.6};
+  const double r = 0.07;
+  const std::vector<Vec3> pts = uniformPoints(4000, lo, hi, 31);
+  NeighbourSearch grid(lo, hi, r);
+  grid.build(pts);
+  const std::array<int, 3> dims = grid.cellCounts();
+  std::vector<std::uint32_t> slot(pts.size());
+  for (std::uint32_t k = 0; k < grid.zOrder().size(); ++k) slot[grid.zOrder()[k]] = k;
+  auto cellOf = [&](const Vec3& x) {
+    std::array<int, 3> c;
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>(std::floor((x[a] - lo[a]) / r)), 0, dims[a] - 1);
+    return c;
+  };
+  std::vector<Vec3> queries(pts.begin(), pts.begin() + 800);  // random order
+  std::vector<Vec3> sorted_queries;
+  for (std::uint32_t k = 0; k < 800; ++k) sorted_queries.push_back(pts[grid.zOrder()[k]]);
+  std::vector<Vec3> outside =
+      uniformPoints(400, lo - Vec3{0.1, 0.1, 0.1}, hi + Vec3{0.1, 0.1, 0.1}, 33);
+  std::size_t pairs_checked = 0;
+  for (const std::vector<Vec3>* qs : {&queries, &sorted_queries, &outside}) {
+    NeighbourLists lists;
+    grid.query(*qs, lists);
+    expectSameSets(lists, bruteForce(*qs, pts, r));
+    for (std::size_t q = 0; q < qs->size(); ++q) {
+      const auto list = lists.of(q);
+      for (std::size_t k = 1; k < list.size(); ++k) {
+        const std::array<int, 3> a = cellOf(pts[list[k - 1]]), b = cellOf(pts[list[k]]);
+        const auto key_a = std::make_tuple(a[2], a[1], a[0], slot[list[k - 1]]);
+        const auto key_b = std::make_tuple(b[2], b[1], b[0], slot[list[k]]);
+        ASSERT_LT(key_a, key_b) << "query " << q << ", entries " << k - 1 << " and " << k;
+        ++pairs_checked;
+      }
+    }
+  }
+  EXPECT_GT(pairs_checked, 10000u);
 }
 
 TEST(NeighbourSearch, RejectsBadGeometry) {

@@ -1,7 +1,9 @@
 // The neighbour search's inner loop (core/radius_scan.h): the vector path against the scalar one
 // on lattices where many pairs sit at exactly the radius (the start lattice at h = 2 spacings has
 // them at every 2nd site on an axis), both against distances in long double, and the tail handling
-// for every run length and start offset.
+// for every run length and start offset. In builds without AVX-512 the vector path is the scalar
+// one, so the comparisons between them are trivially equal there (the test records which paths
+// it ran); the long double oracle and the run-length checks apply to both.
 #include "core/radius_scan.h"
 
 #include <gtest/gtest.h>
