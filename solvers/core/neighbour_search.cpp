@@ -184,8 +184,7 @@ void NeighbourSearch::gatherBlock(const std::array<int, 3>& c, int cell,
     // (perf on the 240 K dam break, 2 threads: the gather at 11 % of the run with scalar loops,
     // 9 % with these).
     for (std::uint32_t o = 0; o < len; o += 8) {
-      const std::uint32_t left = len - o;
-      const __mmask8 m = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+      const __mmask8 m = radius_scan::laneMask8(len - o);
       _mm512_mask_storeu_pd(bx + k + o, m, _mm512_maskz_loadu_pd(m, sorted_x_.data() + j0 + o));
       _mm512_mask_storeu_pd(by + k + o, m, _mm512_maskz_loadu_pd(m, sorted_y_.data() + j0 + o));
       _mm512_mask_storeu_pd(bz + k + o, m, _mm512_maskz_loadu_pd(m, sorted_z_.data() + j0 + o));

@@ -60,6 +60,13 @@ inline std::size_t appendWithinScalar(const SortedPoints& p, std::uint32_t begin
   return count;
 }
 
+#ifdef WAKE_RADIUS_SCAN_AVX512
+// The lanes of an 8-wide step that hold data when `left` elements remain (all 8 from 8 on).
+inline __mmask8 laneMask8(std::uint32_t left) {
+  return left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+}
+#endif
+
 // As appendWithinScalar; with AVX-512, 8 candidates at a time: masked loads (the lanes past `end`
 // are neither read nor faulted), one compare, the hits compressed into a register and stored as 8
 // indices of which the first popcount are kept.
@@ -70,8 +77,7 @@ inline std::size_t appendWithin(const SortedPoints& p, std::uint32_t begin, std:
   const __m512d vx = _mm512_set1_pd(qx), vy = _mm512_set1_pd(qy), vz = _mm512_set1_pd(qz);
   const __m512d vr2 = _mm512_set1_pd(r2);
   for (std::uint32_t k = begin; k < end; k += 8) {
-    const std::uint32_t left = end - k;
-    const __mmask8 live = left >= 8 ? __mmask8(0xFF) : __mmask8((1u << left) - 1u);
+    const __mmask8 live = laneMask8(end - k);
     const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(live, p.x + k), vx);
     const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(live, p.y + k), vy);
     const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(live, p.z + k), vz);
