@@ -1,6 +1,8 @@
 // WCSPH cost per stage (and the CSF surface tension stage) at 10 K, 60 K and 240 K liquid particles
 // (a resting block in a closed tank, spacing h/2: ~33 neighbours), 1 and 2 threads; density,
-// forces and the full step also per kernel shape (kernel 0: cubic spline, 1: Wendland C2).
+// forces and the full step also per kernel shape (kernel 0: cubic spline, 1: Wendland C2) and per
+// precision of the pair loops (the *ByPrecision cases; precision 0: double, 1: float,
+// discretisation.precision), the cubic spline.
 // Counters: ms per call and seconds per particle, so "cost per particle stays flat" can be read off
 // directly.
 #include <benchmark/benchmark.h>
@@ -41,6 +43,12 @@ void report(benchmark::State& st, const wake::Simulation& sim) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// range(0) particles, range(1) threads, range(2) the precision (0 double, 1 float).
+std::unique_ptr<wake::Simulation> makeBlockByPrecision(const benchmark::State& st) {
+  return wake::bench::makeRestingBlock(st.range(0), static_cast<int>(st.range(1)), {},
+                                       "cubic_spline", st.range(2) == 1 ? "float" : "double");
+}
+
 template <class F>
 void runStage(benchmark::State& st, F stage, bool per_kernel = false) {
   auto sim = makeBlock(st, per_kernel);
@@ -68,6 +76,25 @@ void BM_SurfaceTension(benchmark::State& st) {
   runStage(st, stage.run);
 }
 
+template <class F>
+void runStageByPrecision(benchmark::State& st, F stage) {
+  auto sim = makeBlockByPrecision(st);
+  for (auto _ : st) stage(sim->state());
+  report(st, *sim);
+}
+
+void BM_DensityByPrecision(benchmark::State& st) {
+  runStageByPrecision(st, wake::computeSummationDensity);
+}
+void BM_ForcesByPrecision(benchmark::State& st) {
+  runStageByPrecision(st, wake::computePressureViscosityForces);
+}
+void BM_FullStepByPrecision(benchmark::State& st) {
+  auto sim = makeBlockByPrecision(st);
+  for (auto _ : st) sim->step();
+  report(st, *sim);
+}
+
 void BM_FullStep(benchmark::State& st) {
   auto sim = makeBlock(st, true);
   for (auto _ : st) sim->step();
@@ -87,12 +114,22 @@ void sizesAndKernels(benchmark::internal::Benchmark* b) {
   b->ArgNames({"particles", "threads", "kernel"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+// Two threads only: the precision's effect, not the scaling, which the cases above measure.
+void sizesAndPrecisions(benchmark::internal::Benchmark* b) {
+  for (long n : {10000L, 60000L, 240000L})
+    for (long p : {0L, 1L}) b->Args({n, 2, p});
+  b->ArgNames({"particles", "threads", "precision"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 BENCHMARK(BM_NeighbourSearch)->Apply(sizes);
 BENCHMARK(BM_BoundaryNeighbours)->Apply(sizes);
 BENCHMARK(BM_Density)->Apply(sizesAndKernels);
 BENCHMARK(BM_Forces)->Apply(sizesAndKernels);
 BENCHMARK(BM_SurfaceTension)->Apply(sizes);
 BENCHMARK(BM_FullStep)->Apply(sizesAndKernels);
+BENCHMARK(BM_DensityByPrecision)->Apply(sizesAndPrecisions);
+BENCHMARK(BM_ForcesByPrecision)->Apply(sizesAndPrecisions);
+BENCHMARK(BM_FullStepByPrecision)->Apply(sizesAndPrecisions);
 
 }  // namespace
 

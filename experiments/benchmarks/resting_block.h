@@ -1,7 +1,8 @@
 // The benchmarks' scene: a cube-ish block of about `particles` liquid particles at rest in a
 // closed tank, spacing 0.02 m, support radius h = 0.04 m (~29-33 neighbours), after one WCSPH step
 // so that neighbour lists, densities and pressures are in place. `sections` adds scene sections
-// (e.g. a variant's parameters) to the document; `kernel` is discretisation.kernel.
+// (e.g. a variant's parameters) to the document; `kernel` is discretisation.kernel and
+// `precision` discretisation.precision.
 #pragma once
 
 #include <cmath>
@@ -16,14 +17,16 @@ namespace wake::bench {
 
 inline std::unique_ptr<Simulation> makeRestingBlock(long particles, int threads,
                                                     const nlohmann::json& sections = {},
-                                                    const std::string& kernel = "cubic_spline") {
+                                                    const std::string& kernel = "cubic_spline",
+                                                    const std::string& precision = "double") {
   const double s = 0.02;
   const int side = static_cast<int>(std::cbrt(static_cast<double>(particles)));
   const double edge = side * s;
   nlohmann::json doc = {
       {"name", "bench_block_" + std::to_string(particles)},
       {"fluid", {{"speed_of_sound", 30.0}, {"viscosity_alpha", 0.05}}},
-      {"discretisation", {{"support_radius", 2 * s}, {"spacing", s}, {"kernel", kernel}}},
+      {"discretisation", {{"support_radius", 2 * s}, {"spacing", s}, {"kernel", kernel},
+        {"precision", precision}}},
       {"tank",
        {{"min", {0, 0, 0}},
         {"max", {edge, edge, 1.2 * edge}},

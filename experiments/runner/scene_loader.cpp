@@ -45,6 +45,9 @@ void readDiscretisation(JsonReader r, SceneConfig& s) {
       r.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}) == "wendland_c2"
           ? KernelShape::kWendlandC2
           : KernelShape::kCubicSpline;
+  s.sph.precision = r.choice("precision", "double", {"double", "float"}) == "float"
+                        ? Precision::kFloat
+                        : Precision::kDouble;
   s.resort_interval =
       static_cast<int>(r.integer("resort_interval", s.resort_interval, Range::closed(0, 1e6)));
   r.rejectUnknownKeys();

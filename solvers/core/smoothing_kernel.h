@@ -11,6 +11,7 @@
 #pragma once
 
 #include <numbers>
+#include <type_traits>
 
 #include "core/vec3.h"
 
@@ -34,52 +35,63 @@ class SmoothingKernel {
   // sigma = 8 / (pi h^3). Wendland C2: sigma (1-q)^4 (1 + 4q), sigma = 21 / (2 pi h^3).
   // The spline's two pieces are both evaluated and one is selected, so the pair loops stay free
   // of branches whose outcome changes from pair to pair.
-  double value(double r) const {
-    const double q = r * inv_h_;
-    const double t = 1.0 - q;
+  // T is the arithmetic's type: double, or float for discretisation.precision "float"
+  // (core/sph_parameters.h, Precision); the constants are rounded to T once, so a float call does
+  // no double arithmetic. The double instantiation is the same expression, operation for operation.
+  template <class T>
+  T value(T r) const {
+    static_assert(std::is_floating_point_v<T>, "a kernel argument is a floating-point distance");
+    const T q = r * T(inv_h_);
+    const T t = T(1) - q;
+    const T sigma = T(sigma_);
     if (shape_ == KernelShape::kWendlandC2) {
-      const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
-      return sigma_ * (s * s) * (s * s) * (1.0 + 4.0 * q);
+      const T s = q >= T(1) ? T(0) : t;  // a NaN r stays NaN, as in the spline
+      return sigma * (s * s) * (s * s) * (T(1) + T(4) * q);
     }
-    const double inner = sigma_ * (6.0 * q * q * (q - 1.0) + 1.0);
-    const double outer = 2.0 * sigma_ * t * t * t;
-    const double w = q <= 0.5 ? inner : outer;
-    return q >= 1.0 ? 0.0 : w;
+    const T inner = sigma * (T(6) * q * q * (q - T(1)) + T(1));
+    const T outer = T(2) * sigma * t * t * t;
+    const T w = q <= T(0.5) ? inner : outer;
+    return q >= T(1) ? T(0) : w;
   }
 
   // dW/dr divided by r, so that gradW(x_ij) = x_ij * derivativeOverR(|x_ij|); finite at r = 0
   // (the spline's outer piece's division by q = 0 is computed but not selected).
   // Wendland C2: dW/dr = -20 sigma q (1-q)^3 / h, so dW/dr / r = -20 sigma (1-q)^3 / h^2.
-  double derivativeOverR(double r) const {
-    const double q = r * inv_h_;
-    const double scale = sigma_ * inv_h_ * inv_h_;
-    const double t = 1.0 - q;
+  template <class T>
+  T derivativeOverR(T r) const {
+    static_assert(std::is_floating_point_v<T>, "a kernel argument is a floating-point distance");
+    const T q = r * T(inv_h_);
+    const T scale = T(sigma_ * inv_h_ * inv_h_);
+    const T t = T(1) - q;
     if (shape_ == KernelShape::kWendlandC2) {
-      const double s = q >= 1.0 ? 0.0 : t;  // a NaN r stays NaN, as in the spline
-      return -20.0 * scale * s * s * s;
+      const T s = q >= T(1) ? T(0) : t;  // a NaN r stays NaN, as in the spline
+      return T(-20) * scale * s * s * s;
     }
-    const double inner = scale * (18.0 * q - 12.0);
-    const double outer = -6.0 * scale * t * t / q;
-    return q <= 0.5 ? inner : (q < 1.0 ? outer : 0.0);
+    const T inner = scale * (T(18) * q - T(12));
+    const T outer = T(-6) * scale * t * t / q;
+    return q <= T(0.5) ? inner : (q < T(1) ? outer : T(0));
   }
 
   // derivativeOverR(r) as num / den (den > 0), for pair loops that fold this division into one
   // they need anyway (the Wendland form has no division: den = 1).
-  struct Fraction {
-    double num, den;
+  template <class T>
+  struct FractionOf {
+    T num, den;
   };
-  Fraction derivativeOverRFraction(double r) const {
-    if (shape_ == KernelShape::kWendlandC2) return {derivativeOverR(r), 1.0};
-    const double q = r * inv_h_;
-    const double scale = sigma_ * inv_h_ * inv_h_;
-    const double t = 1.0 - q;
-    const bool inner = q <= 0.5;
-    const double num = inner ? scale * (18.0 * q - 12.0) : -6.0 * scale * t * t;
-    return {q < 1.0 || inner ? num : 0.0, inner ? 1.0 : q};
+  using Fraction = FractionOf<double>;
+  template <class T>
+  FractionOf<T> derivativeOverRFraction(T r) const {
+    if (shape_ == KernelShape::kWendlandC2) return {derivativeOverR(r), T(1)};
+    const T q = r * T(inv_h_);
+    const T scale = T(sigma_ * inv_h_ * inv_h_);
+    const T t = T(1) - q;
+    const bool inner = q <= T(0.5);
+    const T num = inner ? scale * (T(18) * q - T(12)) : T(-6) * scale * t * t;
+    return {q < T(1) || inner ? num : T(0), inner ? T(1) : q};
   }
 
   // Gradient with respect to x_i of W(|x_i - x_j|); xij = x_i - x_j, r = |xij|.
-  Vec3 gradient(const Vec3& xij, double r) const { return xij * derivativeOverR(r); }
+  Vec3 gradient(const Vec3& xij, double r) const { return xij * derivativeOverR<double>(r); }
   Vec3 gradient(const Vec3& xij) const { return gradient(xij, norm(xij)); }
 
  private:

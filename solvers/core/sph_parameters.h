@@ -33,6 +33,17 @@ enum class BoundaryPressure { kGhost, kMirrored, kAkinci };
 //   scene loader's default level lies one support radius below the liquid's top.
 enum class PressureReference { kAbsolute, kHydrostatic };
 
+// The arithmetic of the liquid's two pair loops, the summation density and the pressure and
+// viscosity forces (discretisation.precision; 62-64 % of a WCSPH step, docs/performance.md):
+// - kDouble (default): everything in double.
+// - kFloat: those loops read float copies of the positions, velocities, masses, densities and
+//   pressure terms (core/float_mirror.h) and sum each particle's pairs in float; the result is
+//   written back in double. The particle state, the integrator, the neighbour search, the
+//   equation of state and every other stage stay in double: a float position at x = 10 m
+//   resolves 0.95 um, so a particle there moving at 0.01 m/s over dt = 1e-4 s (1 um) would
+//   advance by 0 or 2 ulp instead of 1 um (tests/sph/float_precision_test.cpp).
+enum class Precision { kDouble, kFloat };
+
 struct SphParameters {
   double rest_density = 1000.0;            // rho0, kg/m^3
   Vec3 gravity{0.0, 0.0, -9.81};           // m/s^2 (z is up)
@@ -54,7 +65,8 @@ struct SphParameters {
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
   // What the momentum equation's pair sums see as pressure (sph/pressure_viscosity_forces.h).
   PressureReference pressure_reference = PressureReference::kAbsolute;
-  double still_surface_z = 0.0;  // m, the level of kHydrostatic's p_ref
+  double still_surface_z = 0.0;              // m, the level of kHydrostatic's p_ref
+  Precision precision = Precision::kDouble;  // the pair loops' arithmetic (see Precision)
 };
 
 struct TimeStepParameters {

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <type_traits>
 #include <vector>
 
+#include "core/float_mirror.h"
 #include "core/simulation_state.h"
 
 namespace wake {
@@ -11,9 +14,79 @@ namespace {
 
 // min(v.x, 0): Monaghan's Pi_ij acts only on approaching pairs. Selected rather than branched on,
 // since the sign of v.x varies from pair to pair.
-inline double approachingRate(const Vec3& vij, const Vec3& xij) {
-  const double vx = dot(vij, xij);
-  return vx < 0.0 ? vx : 0.0;
+template <class V>
+inline auto approachingRate(const V& vij, const V& xij) {
+  const auto vx = dot(vij, xij);
+  return vx < 0 ? vx : decltype(vx)(0);
+}
+
+// The fields the pair sums read, as raw arrays of V (Vec3: double, Vec3f: float) and its scalar
+// T: the double path points into the state, the float path at copies.
+template <class V, class T>
+struct PairFields {
+  const V* x;              // liquid positions
+  const V* v;              // liquid velocities the viscosity sees (v - u')
+  const T* mass;           // liquid masses
+  const T* density;        // liquid densities
+  const T* pressure_term;  // (p - p_ref) / rho^2 per liquid particle
+  const V* xb;             // boundary positions
+  const V* vb;             // boundary velocities
+  const T* psi;            // boundary Psi_b
+  const T* boundary_term;  // ghost (p_b - p_ref) / rho_b^2, or null without the ghost pressure
+};
+
+// Per liquid particle, what is not a pair sum: the body force a0 (gravity and the reference's
+// gradient), own = p_i / rho_i^2 plus the mirrored term, and the friction's nu / rho_i.
+struct ParticleTerms {
+  Vec3 a0;
+  double own, visc_b;
+};
+
+// a_i = a0_i - sum_j (pair terms) - sum_b (boundary terms) in V's arithmetic. In double the sum
+// starts at a0, as it always has; in float it starts at 0 and a0 is added in double, since a0 and
+// the pressure sum nearly cancel in still water.
+template <class V, class T, class Terms>
+void sumForces(const SimulationState& state, const PairFields<V, T>& in, const Terms& terms,
+               double eps_h2_d, double visc_fluid_d, std::vector<Vec3>& acceleration) {
+  const SmoothingKernel& W = state.kernel;
+  const T eps_h2 = T(eps_h2_d), visc_fluid = T(visc_fluid_d);
+  constexpr bool kDouble = std::is_same_v<T, double>;
+  const auto n = static_cast<std::ptrdiff_t>(state.fluid.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const ParticleTerms t = terms(i);
+    const V xi = in.x[i], vi = in.v[i];
+    const T rho_i = in.density[i];
+    const T pi_term = in.pressure_term[i];
+    V a{};
+    if constexpr (kDouble) a = t.a0;
+    // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
+    // pair costs one division instead of three; this reassociates the sums at round-off level.
+    for (std::uint32_t j : state.fluid_neighbours.of(i)) {
+      const V xij = xi - in.x[j];
+      const T r2 = squaredNorm(xij);
+      const auto dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const T b_ij = (rho_i + in.density[j]) * (r2 + eps_h2);
+      const T pressure = pi_term + in.pressure_term[j];
+      const T viscosity = -visc_fluid * approachingRate(vi - in.v[j], xij);
+      a -= xij * (dW.num * in.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
+    }
+    const T visc_b = T(t.visc_b);
+    const T own = T(t.own);
+    for (std::uint32_t k : state.boundary_neighbours.of(i)) {
+      const V xib = xi - in.xb[k];
+      const T r2 = squaredNorm(xib);
+      const auto dW = W.derivativeOverRFraction(std::sqrt(r2));
+      const T soft_r2 = r2 + eps_h2;
+      const T friction = -visc_b * approachingRate(vi - in.vb[k], xib);
+      const T pressure = in.boundary_term ? own + in.boundary_term[k] : own;
+      a -= xib * (dW.num * in.psi[k] * (pressure * soft_r2 + friction) / (dW.den * soft_r2));
+    }
+    if constexpr (kDouble)
+      acceleration[i] = a;
+    else
+      acceleration[i] = t.a0 + toDouble(a);
+  }
 }
 
 }  // namespace
@@ -77,39 +150,45 @@ void computePressureViscosityForces(SimulationState& state) {
     for (std::ptrdiff_t i = 0; i < n; ++i) sph_velocity[i] = f.velocity[i] - f.induced_velocity[i];
   }
   const Vec3* velocity = any_induced ? sph_velocity.data() : f.velocity.data();
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Vec3 xi = f.position[i], vi = velocity[i];
-    const double rho_i = f.density[i];
-    const double pi_term = pressure_term[i];
+  // Everything per particle stays in double; only the pair sums follow the precision.
+  const auto terms = [&](std::ptrdiff_t i) {
+    const Vec3 xi = f.position[i];
     // Gravity, and with the hydrostatic reference its pressure's exact gradient below the still
     // surface, -grad p_ref / rho_i = -(rho0 / rho_i) g: the two nearly cancel in still water.
-    Vec3 a = prm.gravity;
-    if (referenced && xi.z < prm.still_surface_z) a -= prm.gravity * (prm.rest_density / rho_i);
-    // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
-    // pair costs one division instead of three; this reassociates the sums at round-off level.
-    for (std::uint32_t j : state.fluid_neighbours.of(i)) {
-      const Vec3 xij = xi - f.position[j];
-      const double r2 = squaredNorm(xij);
-      const SmoothingKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
-      const double b_ij = (rho_i + f.density[j]) * (r2 + eps_h2);
-      const double pressure = pi_term + pressure_term[j];
-      const double viscosity = -visc_fluid * approachingRate(vi - velocity[j], xij);
-      a -= xij * (dW.num * f.mass[j] * (pressure * b_ij + viscosity) / (dW.den * b_ij));
-    }
-    const double visc_b = visc_boundary / rho_i;
-    const double own = pi_term + (f.pressure[i] - reference(xi)) * mirror;
-    for (std::uint32_t k : state.boundary_neighbours.of(i)) {
-      const Vec3 xib = xi - b.position[k];
-      const double r2 = squaredNorm(xib);
-      const SmoothingKernel::Fraction dW = W.derivativeOverRFraction(std::sqrt(r2));
-      const double soft_r2 = r2 + eps_h2;
-      const double friction = -visc_b * approachingRate(vi - b.velocity[k], xib);
-      const double pressure = ghost ? own + boundary_term[k] : own;
-      a -= xib * (dW.num * b.psi[k] * (pressure * soft_r2 + friction) / (dW.den * soft_r2));
-    }
-    f.acceleration[i] = a;
+    Vec3 a0 = prm.gravity;
+    if (referenced && xi.z < prm.still_surface_z)
+      a0 -= prm.gravity * (prm.rest_density / f.density[i]);
+    return ParticleTerms{a0, pressure_term[i] + (f.pressure[i] - reference(xi)) * mirror,
+                         visc_boundary / f.density[i]};
+  };
+  if (prm.precision == Precision::kDouble) {
+    const PairFields<Vec3, double> in{f.position.data(),
+                                      velocity,
+                                      f.mass.data(),
+                                      f.density.data(),
+                                      pressure_term.data(),
+                                      b.position.data(),
+                                      b.velocity.data(),
+                                      b.psi.data(),
+                                      ghost ? boundary_term.data() : nullptr};
+    sumForces(state, in, terms, eps_h2, visc_fluid, f.acceleration);
+    return;
   }
+  std::vector<Vec3f> x, v, xb, vb;
+  std::vector<float> mass, density, p_term, psi, b_term;
+  mirrorToFloat(f.position, x);
+  mirrorToFloat(std::span<const Vec3>(velocity, f.size()), v);
+  mirrorToFloat(f.mass, mass);
+  mirrorToFloat(f.density, density);
+  mirrorToFloat(pressure_term, p_term);
+  mirrorToFloat(b.position, xb);
+  mirrorToFloat(b.velocity, vb);
+  mirrorToFloat(b.psi, psi);
+  mirrorToFloat(boundary_term, b_term);
+  const PairFields<Vec3f, float> in{x.data(),       v.data(),      mass.data(),
+                                    density.data(), p_term.data(), xb.data(),
+                                    vb.data(),      psi.data(),    ghost ? b_term.data() : nullptr};
+  sumForces(state, in, terms, eps_h2, visc_fluid, f.acceleration);
 }
 
 }  // namespace wake

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <numeric>
 
 #include "runner/scene_config.h"
@@ -46,8 +48,12 @@ TEST(DamBreak, RunsToItsEndWithoutAParticleEscaping) {
   EXPECT_GT(front, tank.max.x - 0.1);
 }
 
-TEST(DamBreak, ResultsAreIdenticalForOneAndTwoThreads) {
-  SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
+// Each particle's pair sums run in one thread in a fixed order, in either precision
+// (discretisation.precision), so the thread count does not change a bit.
+void expectIdenticalForOneAndTwoThreads(const char* precision) {
+  nlohmann::json doc = test::sceneDocument("dam_break_quick");
+  doc["discretisation"]["precision"] = precision;
+  const SceneConfig scene = parseScene(doc, test::scenePath("dam_break_quick"));
   Simulation one(scene, "wcsph", makeDefaultRegistry(), 1);
   for (int k = 0; k < 60; ++k) one.step();
   Simulation two(scene, "wcsph", makeDefaultRegistry(), 2);
@@ -56,10 +62,60 @@ TEST(DamBreak, ResultsAreIdenticalForOneAndTwoThreads) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.id[i], b.id[i]);
-    ASSERT_EQ(a.position[i], b.position[i]) << "slot " << i;
-    ASSERT_EQ(a.velocity[i], b.velocity[i]) << "slot " << i;
+    ASSERT_EQ(a.position[i], b.position[i]) << precision << ", slot " << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << precision << ", slot " << i;
   }
   EXPECT_EQ(one.state().time, two.state().time);
+}
+
+TEST(DamBreak, ResultsAreIdenticalForOneAndTwoThreads) {
+  expectIdenticalForOneAndTwoThreads("double");
+  expectIdenticalForOneAndTwoThreads("float");
+}
+
+// The surge front: the mean x of the 20 liquid particles furthest along the tank (m).
+double front(const FluidParticles& f) {
+  std::vector<double> x;
+  for (const Vec3& p : f.position) x.push_back(p.x);
+  std::partial_sort(x.begin(), x.begin() + 20, x.end(), std::greater<>());
+  return std::accumulate(x.begin(), x.begin() + 20, 0.0) / 20.0;
+}
+
+// discretisation.precision "float" against the double run of the same scene: the surge front
+// stays within a quarter of a spacing of the double run's over the first 0.4 s (it runs
+// 0.5 -> ~1.2 m), at every 0.05 s, while the particles themselves do part: float round-off, like
+// any perturbation of a splashing flow, grows. Measured (2026-12-21): front difference at most
+// FRONT_MEASURED m, largest particle separation SEPARATION_MEASURED m at 0.4 s.
+TEST(DamBreak, FloatPairLoopsKeepTheDoubleRunsFront) {
+  nlohmann::json doc = test::sceneDocument("dam_break_quick");
+  const SceneConfig dbl = parseScene(doc, test::scenePath("dam_break_quick"));
+  doc["discretisation"]["precision"] = "float";
+  const SceneConfig flt = parseScene(doc, test::scenePath("dam_break_quick"));
+  Simulation a(dbl, "wcsph", makeDefaultRegistry(), 2);
+  Simulation b(flt, "wcsph", makeDefaultRegistry(), 2);
+  double worst = 0.0, last_front = 0.0;
+  for (int k = 1; k <= 8; ++k) {
+    const double t = 0.05 * k;
+    while (a.state().time < t) a.step();
+    while (b.state().time < t) b.step();
+    const double fa = front(a.state().fluid), fb = front(b.state().fluid);
+    std::printf("t %.2f s: front %.4f m (double), %.4f m (float)\n", t, fa, fb);
+    worst = std::max(worst, std::abs(fa - fb));
+    last_front = fa;
+  }
+  std::vector<Vec3> by_id(a.state().fluid.size());
+  for (std::size_t i = 0; i < by_id.size(); ++i)
+    by_id[a.state().fluid.id[i]] = a.state().fluid.position[i];
+  double separation = 0.0;
+  for (std::size_t i = 0; i < by_id.size(); ++i)
+    separation = std::max(separation,
+                          norm(b.state().fluid.position[i] - by_id[b.state().fluid.id[i]]));
+  std::printf("front difference at most %.4g m; largest separation %.4g m\n", worst, separation);
+  RecordProperty("front_difference", std::to_string(worst));
+  RecordProperty("separation", std::to_string(separation));
+  EXPECT_GT(last_front, 1.0);  // the surge has travelled
+  EXPECT_LT(worst, 0.25 * dbl.sph.spacing);
+  EXPECT_GT(separation, 1e-6);  // the float run is not the double run
 }
 
 }  // namespace

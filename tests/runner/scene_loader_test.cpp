@@ -61,6 +61,21 @@ TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
   EXPECT_NE(e.find("wendland_c2"), std::string::npos) << e;
 }
 
+TEST(SceneLoader, PrecisionIsAChoiceRecordedWithTheParameters) {
+  SceneConfig s = parseScene(minimalScene(), "scene.json");
+  EXPECT_EQ(s.sph.precision, Precision::kDouble);
+  EXPECT_EQ(s.resolved["discretisation"]["precision"], "double");
+  nlohmann::json doc = minimalScene();
+  doc["discretisation"]["precision"] = "float";
+  s = parseScene(doc, "scene.json");
+  EXPECT_EQ(s.sph.precision, Precision::kFloat);
+  EXPECT_EQ(s.resolved["discretisation"]["precision"], "float");
+  doc["discretisation"]["precision"] = "half";
+  const std::string e = errorOf(doc);
+  EXPECT_NE(e.find("'discretisation.precision'"), std::string::npos) << e;
+  EXPECT_NE(e.find("float"), std::string::npos) << e;
+}
+
 // fluid.pressure_reference: absolute by default (no level recorded); hydrostatic takes its level
 // one support radius (0.1 m) below the highest liquid block's top but not below the floor, or
 // fluid.still_surface_z inside the tank; it needs gravity along -z, and still_surface_z alone is

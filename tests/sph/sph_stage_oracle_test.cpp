@@ -536,6 +536,67 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
   EXPECT_LT(worst, kMixedSumTolerance);
 }
 
+// discretisation.precision "float" (core/sph_parameters.h, Precision): the density and force pair
+// loops in float, against the same double oracles. The float sums carry float's round-off, which
+// is what the option is for, so the bounds are float's: a positive sum of n ~ 60 terms is off by
+// up to ~(n + 5) 2^-24 = 4e-6 of its value from the arithmetic, plus the rounding of the inputs
+// (coordinates below 0.5 m to 3e-8 m, 3e-7 of h); the accelerations the same of their terms'
+// magnitudes. Measured: density 4.6-5.2e-7, accelerations 4.9-5.1e-7 of the term sum
+// (2026-12-21); held to 5e-6 for both (the arithmetic's bound), a twentieth of the 1.2e-4 at which
+// a 1e-4 h move of one particle shows. The float
+// path must also differ from the double one by more than the double bound (1e-13): otherwise it
+// would not run in float.
+TEST(SphStageOracle, FloatPairSumsAreTheOraclesToFloatRoundOff) {
+  constexpr double kFloatTolerance = 5e-6;
+  struct Case {
+    const char* name;
+    BoundaryPressure mode;
+    KernelShape shape;
+    PressureReference reference;
+  };
+  for (const Case c : {Case{"ghost", BoundaryPressure::kGhost, KernelShape::kCubicSpline,
+                            PressureReference::kAbsolute},
+                       Case{"mirrored, Wendland C2", BoundaryPressure::kMirrored,
+                            KernelShape::kWendlandC2, PressureReference::kAbsolute},
+                       Case{"ghost, hydrostatic reference", BoundaryPressure::kGhost,
+                            KernelShape::kCubicSpline, PressureReference::kHydrostatic}}) {
+    SphParameters params = stageParameters(c.shape);
+    params.boundary_pressure = c.mode;
+    params.clamp_negative_pressure = false;
+    params.pressure_reference = c.reference;
+    params.still_surface_z = 0.15;  // through the 0.3 m block
+    params.precision = Precision::kFloat;
+    auto state = makeState(params, true);
+    BoundaryParticles& b = state->boundary;
+    for (std::size_t k = 0; k < b.size(); ++k)
+      b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
+    FluidParticles& f = state->fluid;
+    for (std::size_t i = 0; i < f.size(); i += 2)
+      f.induced_velocity[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
+    runForceStages(*state);
+    const double h = params.support_radius;
+    const std::vector<double> psi = oraclePsi(b, params.rest_density, h, c.shape);
+    const std::vector<double> rho = oracleDensity(f, f.mass, b, psi, h, c.shape);
+    double density_error = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+      density_error = std::max(density_error, relativeError(f.density[i], rho[i]));
+    const Accelerations want = oracleAccelerations(*state);
+    const double force_error = maxScaledError(f.acceleration, want);
+    std::printf("float pair sums (%s): density %.3g, accelerations %.3g of the term sum\n", c.name,
+                density_error, force_error);
+    EXPECT_LT(density_error, kFloatTolerance) << c.name;
+    EXPECT_LT(force_error, kFloatTolerance) << c.name;
+    EXPECT_GT(density_error, 100.0 * kPositiveSumTolerance) << c.name;
+    EXPECT_GT(force_error, 100.0 * kMixedSumTolerance) << c.name;
+
+    const Vec3 kept = f.position[5];
+    f.position[5].x += 1e-4 * h;
+    EXPECT_GT(maxScaledError(f.acceleration, oracleAccelerations(*state)), 10.0 * kFloatTolerance)
+        << c.name;
+    f.position[5] = kept;
+  }
+}
+
 // Without boundaries and gravity every term is a pair force m_i m_j (...) gradW_ij along x_ij,
 // antisymmetric in i, j: sum_i m_i a_i = 0 and sum_i m_i x_i x a_i = 0, up to the round-off of
 // the per-particle sums, 1e-13 of sum_i m_i (|x_i|) scale_i.

@@ -23,6 +23,8 @@
 //   offset (about rho0 g h / 10), which exerts no force. So the bounds: the layers' mean excess
 //   below rho0 g h / 4, and each layer's excess within 49 Pa of that mean (1 % of rho0 g times
 //   the liquid's 0.5 m).
+// One more runs the spline with the pair loops in float (discretisation.precision "float"), to
+// the spline's 5 % per layer: float's round-off must not move the statics.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -44,6 +46,7 @@ struct TankCase {
   const char* kernel;
   const char* pressure_reference;
   double level = -1.0;  // m, fluid.still_surface_z; < 0: the loader's default
+  const char* precision = "double";  // discretisation.precision
 };
 
 class HydrostaticTank : public testing::TestWithParam<TankCase> {};
@@ -52,6 +55,7 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   nlohmann::json doc = test::sceneDocument("hydrostatic_quick");
   doc["discretisation"]["kernel"] = GetParam().kernel;
   doc["fluid"]["pressure_reference"] = GetParam().pressure_reference;
+  doc["discretisation"]["precision"] = GetParam().precision;
   if (GetParam().level >= 0.0) doc["fluid"]["still_surface_z"] = GetParam().level;
   const SceneConfig scene = parseScene(doc, test::scenePath("hydrostatic_quick"));
   const double s = scene.sph.spacing, rho0 = scene.sph.rest_density, g = -scene.sph.gravity.z;
@@ -124,7 +128,9 @@ INSTANTIATE_TEST_SUITE_P(Kernels, HydrostaticTank,
                                          TankCase{"cubic_spline_hydrostatic_reference",
                                                   "cubic_spline", "hydrostatic", 0.5},
                                          TankCase{"cubic_spline_hydrostatic_reference_below",
-                                                  "cubic_spline", "hydrostatic"}),
+                                                  "cubic_spline", "hydrostatic"},
+                                         TankCase{"cubic_spline_float", "cubic_spline",
+                                                  "absolute", -1.0, "float"}),
                          [](const testing::TestParamInfo<TankCase>& c) {
                            return std::string(c.param.name);
                          });
