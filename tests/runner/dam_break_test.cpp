@@ -83,9 +83,9 @@ double front(const FluidParticles& f) {
 
 // discretisation.precision "float" against the double run of the same scene: the surge front
 // stays within a quarter of a spacing of the double run's over the first 0.4 s (it runs
-// 0.5 -> ~1.2 m), at every 0.05 s, while the particles themselves do part: float round-off, like
-// any perturbation of a splashing flow, grows. Measured (2026-12-21): front difference at most
-// FRONT_MEASURED m, largest particle separation SEPARATION_MEASURED m at 0.4 s.
+// 0.51 -> 1.46 m), at every 0.05 s, while single particles part: float round-off, like any
+// perturbation of a splashing flow, grows. Measured (2026-12-21): front difference at most
+// 1.95 mm (0.08 spacings; 0.3 mm up to 0.25 s), largest particle separation 0.14 m at 0.4 s.
 TEST(DamBreak, FloatPairLoopsKeepTheDoubleRunsFront) {
   nlohmann::json doc = test::sceneDocument("dam_break_quick");
   const SceneConfig dbl = parseScene(doc, test::scenePath("dam_break_quick"));
