@@ -1,11 +1,12 @@
-"""The speed-accuracy trade: cost against error for five discretisation parameters, one table row
+"""The speed-accuracy trade: cost against error for the discretisation parameters, one table row
 per run and a log-log cost-error plot with one line per trade.
 
     /usr/bin/python3 -m analysis.speed_accuracy results/speed_accuracy
     (the runs come from experiments/matrix/run_speed_accuracy.py, which calls this at the end)
 
 Reads from FOLDER: runs/hydrostatic_quick_wcsph_spacing=*.h5, runs/dam_break_quick_wcsph_cfl=*.h5,
-ring_convergence.csv (build/validation/vortex_ring/ring_convergence), ring_core.csv and tree.csv
+runs/{hydrostatic_quick,dam_break_quick}_wcsph_precision=*.h5, ring_convergence.csv
+(build/validation/vortex_ring/ring_convergence), ring_core.csv and tree.csv
 (written by run_speed_accuracy.py); writes FOLDER/table.md, table.csv, table.tex and cost_error.png. A trade
 whose inputs are missing is left out (and named on stderr).
 
@@ -41,6 +42,15 @@ What each error is measured against (every one has an exact answer or a finest-r
    refinement gives for that delta (segments <= node_spacing = max(delta, 2 d0); here delta: N =
    the smallest power of two with 2 pi R / N <= delta), so cost grows as delta shrinks. Cost: ms
    per evaluation of the C++ Biot-Savart (the `wake` module), 1 thread.
+
+6. (wake variants: see variant_rows.)
+7. Precision of the pair loops (discretisation.precision double | float), WCSPH. hydrostatic_quick
+   over 10 s: the hydrostatic error of 1 (exact answer), and two drifts over the run's frames
+   (every 0.1 s): volume, max_t |V(t)/V(0) - 1| with V = sum_i m_i / rho_i (particle masses are
+   constant, so this is the summation density's share of mass conservation), and momentum,
+   max_t |sum_i m_i v_i| / (M sqrt(g H)) with M the liquid's mass and H the block's height (0 for
+   the exact resting answer). dam_break_quick to 0.4 s, frames every 5 ms: the front x_f(t) of 2
+   against the double run. Cost as in 1; `value` is the bits of the pair loops' floats (64 or 32).
 
 Trades 3 and 4 time the Biot-Savart sum the wake variants use, not whole wake-run steps; their
 cost axis is ms per evaluation, drawn in its own panel.
@@ -301,6 +311,76 @@ def cfl_rows(paths):
     return rows, fractions
 
 
+# --- 7. precision -----------------------------------------------------------------------------
+
+PRECISION_BITS = {"double": 64, "float": 32}
+
+
+def _precision(run: Run) -> str:
+    return run.parameters["discretisation"].get("precision", "double")
+
+
+def tank_drifts(run: Run) -> tuple[float, float]:
+    """(volume drift, momentum drift) of a resting-tank run over its frames, as defined in the
+    module docstring (trade 7); masses from the scene (rho0 s^3 each, as the lattice blocks set)."""
+    p = run.parameters
+    rho0, s = p["fluid"]["rest_density"], p["discretisation"]["spacing"]
+    g = -p["fluid"]["gravity"][2]
+    block = p["liquid_blocks"][0]
+    height = block["max"][2] - block["min"][2]
+    m = rho0 * s**3
+    volume0, volume_drift, momentum_drift = None, 0.0, 0.0
+    for k in range(len(run.frame_names)):
+        f = run.frame(k)
+        volume = float(np.sum(m / f["density"]))
+        volume0 = volume if volume0 is None else volume0
+        volume_drift = max(volume_drift, abs(volume / volume0 - 1.0))
+        momentum = np.linalg.norm(np.sum(m * f["velocities"], axis=0))
+        momentum_drift = max(momentum_drift, float(momentum / (m * len(f["id"]) * math.sqrt(g * height))))
+    return volume_drift, momentum_drift
+
+
+def _completed(paths) -> list[Run]:
+    runs = []
+    for p in paths:
+        run = read_run(p)
+        if run.attrs.get("status") != "completed":
+            print(f"speed_accuracy: {p.name} is {run.attrs.get('status')}, left out", file=sys.stderr)
+            continue
+        runs.append(run)
+    return sorted(runs, key=lambda r: -PRECISION_BITS[_precision(r)])  # double first
+
+
+def precision_rows(tank_paths, dam_paths) -> list[Row]:
+    """Rows of trade 7: per precision, the tank's hydrostatic error and drifts, and the dam-break
+    front against the double run (which is the reference; without one, no front rows)."""
+    rows = []
+    for run in _completed(tank_paths):
+        ms, total, steps = _cost(run)
+        n, bits = int(run.attrs["initial_liquid_count"]), float(PRECISION_BITS[_precision(run)])
+        volume, momentum = tank_drifts(run)
+        for trade, error, against in (
+                ("precision, tank pressure", hydrostatic_run_error(run), "p = rho0 g depth, layers below top two"),
+                ("precision, tank volume drift", volume, "max |V(t)/V(0) - 1|, V = sum m/rho"),
+                ("precision, tank momentum", momentum, "max |sum m v| / (M sqrt(g H)), exact 0")):
+            rows.append(Row(trade, "pair-loop bits", bits, n, steps, ms, "ms/step", total, error, against))
+    dams = _completed(dam_paths)
+    if dams and _precision(dams[0]) == "double":
+        ref = dams[0]
+        t_ref, x_ref = front_history(ref)
+        block = ref.parameters["liquid_blocks"][0]
+        length = block["max"][0] - block["min"][0]
+        interval = ref.parameters["time"]["output_interval"]
+        for run in dams:
+            t, x = front_history(run)
+            ms, total, steps = _cost(run)
+            rows.append(Row("precision, dam-break front", "pair-loop bits", float(PRECISION_BITS[_precision(run)]),
+                            int(run.attrs["initial_liquid_count"]), steps, ms, "ms/step", total,
+                            front_error(t, x, t_ref, x_ref, interval, length), "front x_f(t)/L vs the double run",
+                            run is ref))
+    return rows
+
+
 # --- 6. wake variants ---------------------------------------------------------------------------
 
 VARIANT_SCENE = "cylinder_static_quick"
@@ -344,11 +424,15 @@ def collect(folder: Path) -> tuple[list[Row], dict]:
     rows += tree_rows(tree) if tree.exists() else []
     variants = sorted(runs.glob(f"{VARIANT_SCENE}_*.h5"))
     rows += variant_rows(variants) if variants else []
+    tank_precision = sorted(runs.glob("hydrostatic_quick_wcsph_precision=*.h5"))
+    dam_precision = sorted(runs.glob("dam_break_quick_wcsph_precision=*.h5"))
+    rows += precision_rows(tank_precision, dam_precision)
     order = list(dict.fromkeys(r.trade for r in rows))
     rows.sort(key=lambda r: order.index(r.trade))  # stable: each trade's rows together, in sweep order
     for name, present in (("spacing", sp), ("cfl", cfl), ("ring_convergence.csv", conv.exists()),
                           ("ring_core.csv", core.exists()), ("tree.csv", tree.exists()),
-                          (f"{VARIANT_SCENE}_<variant>", variants)):
+                          (f"{VARIANT_SCENE}_<variant>", variants),
+                          ("precision", tank_precision or dam_precision)):
         if not present:
             print(f"speed_accuracy: no {name} inputs in {folder}, trade left out", file=sys.stderr)
     return rows, fractions
@@ -386,7 +470,7 @@ def plot_cost_error(rows: list[Row], png: Path) -> None:
         ax.grid(True, which="both", alpha=0.3)
         if trades:
             ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
-    axes[0].set_title("SPH: spacing h = 2s (hydrostatic), cfl (dam-break front), wake variants")
+    axes[0].set_title("SPH: spacing h = 2s (hydrostatic), cfl (dam-break front), wake variants, precision")
     axes[1].set_title("Biot-Savart: ring segments N, core radius delta, tree opening angle")
     save_figure(fig, png)
 

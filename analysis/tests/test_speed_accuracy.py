@@ -248,3 +248,49 @@ def test_variant_rows_cost_against_the_measured_near_wake(tmp_path):
         assert r.trade == "wake variant" and r.steps == 120
         assert r.size == len(read_run(p).frame(0)["positions"])
     assert rows[0].cost_ms > rows[1].cost_ms  # the synthetic filament run has more stage columns
+
+
+def _precision_params(params, precision):
+    p = json.loads(json.dumps(params))
+    p.setdefault("discretisation", {})["precision"] = precision
+    return p
+
+
+def test_precision_rows_tank_errors_drifts_and_front_against_the_double_run(tmp_path):
+    params, ids, x, p = _tank()
+    params = dict(params, tank={}, time={"output_interval": 0.5})
+    frames = [(t, ids, x, p) for t in (0.0, 0.5, 1.0, 1.5, 2.0)]
+    paths = {}
+    for precision, scale in (("double", 1.0), ("float", 1.02)):
+        path = _write_run(tmp_path / f"hydrostatic_quick_wcsph_precision={precision}.h5",
+                          _precision_params(params, precision),
+                          [(t, i, xx, scale * pp) for t, i, xx, pp in frames], np.full(20, 3.0), liquid=len(ids))
+        # float: the last frame's densities 1 % low (volume +1/0.99 - 1) and every particle moving
+        # at 0.01 sqrt(g H) along x (momentum drift 0.01); double: at rest, rho0 throughout.
+        if precision == "float":
+            with h5py.File(path, "a") as f:
+                last = f["frames"][sorted(f["frames"])[-1]]
+                last["density"][...] = 0.99 * RHO0
+                last["velocities"][:, 0] = 0.01 * np.sqrt(G * 0.5)
+        paths[precision] = path
+    dam = {}
+    for precision, shift in (("float", 0.01), ("double", 0.0)):
+        path = _dam_run(tmp_path / f"dam_break_quick_wcsph_precision={precision}.h5", 0.4, shift, np.full(20, 2.0))
+        with h5py.File(path, "a") as f:
+            doc = json.loads(f["parameters"].attrs["scene_json"])
+            f["parameters"].attrs["scene_json"] = json.dumps(_precision_params(doc, precision))
+        dam[precision] = path
+    rows = sa.precision_rows([paths["float"], paths["double"]], [dam["float"], dam["double"]])
+    by = {(r.trade, r.value): r for r in rows}
+    assert by[("precision, tank pressure", 64.0)].error == pytest.approx(0.0, abs=1e-12)
+    assert by[("precision, tank pressure", 32.0)].error == pytest.approx(0.02, rel=1e-9)
+    assert by[("precision, tank volume drift", 64.0)].error == pytest.approx(0.0, abs=1e-12)
+    assert by[("precision, tank volume drift", 32.0)].error == pytest.approx(1 / 0.99 - 1, rel=1e-9)
+    assert by[("precision, tank momentum", 64.0)].error == pytest.approx(0.0, abs=1e-12)
+    assert by[("precision, tank momentum", 32.0)].error == pytest.approx(0.01, rel=1e-9)
+    ref, flt = by[("precision, dam-break front", 64.0)], by[("precision, dam-break front", 32.0)]
+    assert ref.is_reference and ref.error == pytest.approx(0.0, abs=1e-12)
+    assert flt.error == pytest.approx(0.02, rel=1e-9)  # 0.01 m of L = 0.5 m
+    assert [r.value for r in rows[:3]] == [64.0] * 3  # the double run's rows first, whatever the file order
+    # Without a double dam-break run there is nothing to compare the front against.
+    assert not [r for r in sa.precision_rows([], [dam["float"]]) if "front" in r.trade]

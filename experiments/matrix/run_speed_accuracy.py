@@ -24,6 +24,9 @@ Six trades (analysis/speed_accuracy.py documents every error and its reference):
  6. variants: cylinder_static_quick with every registered variant for 16 s (the near-wake
     validation's length), cost per step against the near wake's distance from the measured
     lateral fluctuation (analysis/wake_ranking.py).
+ 7. precision: experiments/sweeps/speed_accuracy_precision_tank.json (hydrostatic_quick for 10 s,
+    frames every 0.1 s) and speed_accuracy_precision_dam_break.json (dam_break_quick to 0.4 s, frames
+    every 5 ms), each with discretisation.precision double and float.
 Every wake-run job runs with --threads 1, one at a time; completed runs are skipped on a re-run.
 """
 from __future__ import annotations
@@ -44,6 +47,8 @@ from experiments.wake_module import load_wake
 
 SPACINGS = (0.05, 1.0 / 30.0, 0.025, 0.02)   # hydrostatic_quick's 0.6 x 0.6 x 0.5 block divides by each
 CFL_SWEEP = ROOT / "experiments" / "sweeps" / "speed_accuracy_cfl.json"
+PRECISION_SWEEPS = tuple(ROOT / "experiments" / "sweeps" / f"speed_accuracy_precision_{s}.json"
+                         for s in ("tank", "dam_break"))
 CORE_RADII = (0.4, 0.2, 0.1, 0.05, 0.025, 0.0125)   # delta / R
 RING_MAX_SEGMENTS = 4096
 OPENING_ANGLES = (0.0, 0.2, 0.3, 0.5, 0.7, 0.9)
@@ -134,8 +139,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=ROOT / "results" / "speed_accuracy")
     ap.add_argument("--wake-run", type=Path, default=default_wake_run())
-    ap.add_argument("--trades", default="spacing,cfl,resolution,core,tree,variants",
-                    help="comma-separated subset of spacing,cfl,resolution,core,tree,variants")
+    ap.add_argument("--trades", default="spacing,cfl,resolution,core,tree,variants,precision",
+                    help="comma-separated subset of spacing,cfl,resolution,core,tree,variants,precision")
     ap.add_argument("--analyse-only", action="store_true", help="only rebuild the table and plot")
     a = ap.parse_args(argv)
     trades = set(a.trades.split(","))
@@ -149,6 +154,10 @@ def main(argv=None) -> int:
         if "cfl" in trades:
             d = load_definition(CFL_SWEEP)
             failed += execute(expand(d, runs, d["variants"]), runs, a.wake_run)
+        if "precision" in trades:
+            for sweep in PRECISION_SWEEPS:
+                d = load_definition(sweep)
+                failed += execute(expand(d, runs, d["variants"]), runs, a.wake_run)
         if "resolution" in trades:
             prog = build / "validation" / "vortex_ring" / "ring_convergence"
             csv = subprocess.run([str(prog), "--max-segments", str(RING_MAX_SEGMENTS), "--threads", "1"],
