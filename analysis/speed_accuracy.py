@@ -46,11 +46,13 @@ What each error is measured against (every one has an exact answer or a finest-r
 6. (wake variants: see variant_rows.)
 7. Precision of the pair loops (discretisation.precision double | float), WCSPH. hydrostatic_quick
    over 10 s: the hydrostatic error of 1 (exact answer), and two drifts over the run's frames
-   (every 0.1 s): volume, max_t |V(t)/V(0) - 1| with V = sum_i m_i / rho_i (particle masses are
-   constant, so this is the summation density's share of mass conservation), and momentum,
-   max_t |sum_i m_i v_i| / (M sqrt(g H)) with M the liquid's mass and H the block's height (0 for
-   the exact resting answer). dam_break_quick to 0.4 s, frames every 5 ms: the front x_f(t) of 2
-   against the double run. Cost as in 1; `value` is the bits of the pair loops' floats (64 or 32).
+   (every 0.1 s) after its first 10 % (the start's settling: in the first step the densities jump
+   from the hydrostatic start's to the summation's, 0.8 % in volume, the same in both
+   precisions): volume, max_t |V(t)/V(t0) - 1| with V = sum_i m_i / rho_i and t0 the first of
+   those frames (particle masses are constant, so this is the summation density's share of mass
+   conservation), and momentum, max_t |sum_i m_i v_i| / (M sqrt(g H)) with M the liquid's mass
+   and H the block's height (0 for the exact resting answer). dam_break_quick to 0.4 s, frames
+   every 5 ms: the front x_f(t) of 2 against the double run. Cost as in 1; `value` is the bits of the pair loops' floats (64 or 32).
 
 Trades 3 and 4 time the Biot-Savart sum the wake variants use, not whole wake-run steps; their
 cost axis is ms per evaluation, drawn in its own panel.
@@ -321,8 +323,9 @@ def _precision(run: Run) -> str:
 
 
 def tank_drifts(run: Run) -> tuple[float, float]:
-    """(volume drift, momentum drift) of a resting-tank run over its frames, as defined in the
-    module docstring (trade 7); masses from the scene (rho0 s^3 each, as the lattice blocks set)."""
+    """(volume drift, momentum drift) of a resting-tank run over its frames after the first 10 % of
+    its time, as defined in the module docstring (trade 7); masses from the scene (rho0 s^3 each,
+    as the lattice blocks set)."""
     p = run.parameters
     rho0, s = p["fluid"]["rest_density"], p["discretisation"]["spacing"]
     g = -p["fluid"]["gravity"][2]
@@ -330,8 +333,11 @@ def tank_drifts(run: Run) -> tuple[float, float]:
     height = block["max"][2] - block["min"][2]
     m = rho0 * s**3
     volume0, volume_drift, momentum_drift = None, 0.0, 0.0
+    t_end = float(run.frame(-1)["time"])
     for k in range(len(run.frame_names)):
         f = run.frame(k)
+        if float(f["time"]) < 0.1 * t_end:
+            continue
         volume = float(np.sum(m / f["density"]))
         volume0 = volume if volume0 is None else volume0
         volume_drift = max(volume_drift, abs(volume / volume0 - 1.0))
@@ -361,8 +367,10 @@ def precision_rows(tank_paths, dam_paths) -> list[Row]:
         volume, momentum = tank_drifts(run)
         for trade, error, against in (
                 ("precision, tank pressure", hydrostatic_run_error(run), "p = rho0 g depth, layers below top two"),
-                ("precision, tank volume drift", volume, "max |V(t)/V(0) - 1|, V = sum m/rho"),
-                ("precision, tank momentum", momentum, "max |sum m v| / (M sqrt(g H)), exact 0")):
+                ("precision, tank volume drift", volume,
+                 "max |V(t)/V(t0) - 1| after 10 % of the run, V = sum m/rho"),
+                ("precision, tank momentum", momentum,
+                 "max |sum m v| / (M sqrt(g H)) after 10 % of the run, exact 0")):
             rows.append(Row(trade, "pair-loop bits", bits, n, steps, ms, "ms/step", total, error, against))
     dams = _completed(dam_paths)
     if dams and _precision(dams[0]) == "double":

@@ -266,9 +266,13 @@ def test_precision_rows_tank_errors_drifts_and_front_against_the_double_run(tmp_
                           _precision_params(params, precision),
                           [(t, i, xx, scale * pp) for t, i, xx, pp in frames], np.full(20, 3.0), liquid=len(ids))
         # float: the last frame's densities 1 % low (volume +1/0.99 - 1) and every particle moving
-        # at 0.01 sqrt(g H) along x (momentum drift 0.01); double: at rest, rho0 throughout.
-        if precision == "float":
-            with h5py.File(path, "a") as f:
+        # at 0.01 sqrt(g H) along x (momentum drift 0.01); double: at rest, rho0 throughout. Both:
+        # the frame at t = 0, inside the first 10 %, is ignored (densities 10 % off, moving).
+        with h5py.File(path, "a") as f:
+            first = f["frames"][sorted(f["frames"])[0]]
+            first["density"][...] = 1.1 * RHO0
+            first["velocities"][:, 2] = 1.0
+            if precision == "float":
                 last = f["frames"][sorted(f["frames"])[-1]]
                 last["density"][...] = 0.99 * RHO0
                 last["velocities"][:, 0] = 0.01 * np.sqrt(G * 0.5)
