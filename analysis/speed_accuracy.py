@@ -52,7 +52,8 @@ What each error is measured against (every one has an exact answer or a finest-r
    those frames (particle masses are constant, so this is the summation density's share of mass
    conservation), and momentum, max_t |sum_i m_i v_i| / (M sqrt(g H)) with M the liquid's mass
    and H the block's height (0 for the exact resting answer). dam_break_quick to 0.4 s, frames
-   every 5 ms: the front x_f(t) of 2 against the double run. Cost as in 1; `value` is the bits of the pair loops' floats (64 or 32).
+   every 5 ms: the front x_f(t) of 2 against the double run. Cost as in 1; `value` is the bits
+   of the pair loops' floats (64 or 32).
 
 Trades 3 and 4 time the Biot-Savart sum the wake variants use, not whole wake-run steps; their
 cost axis is ms per evaluation, drawn in its own panel.

@@ -214,6 +214,7 @@ struct TankSetting {
   bool viscosity_on_induced = false;
   bool hydrostatic_reference = false;
   double level = 0.5;
+  const char* precision = "double";  // discretisation.precision
 };
 
 SceneConfig openTank(const TankSetting& t) {
@@ -222,6 +223,7 @@ SceneConfig openTank(const TankSetting& t) {
   doc["fluid"]["viscosity_on_induced"] = t.viscosity_on_induced;
   doc["fluid"]["pressure_reference"] = t.hydrostatic_reference ? "hydrostatic" : "absolute";
   if (t.hydrostatic_reference && !std::isnan(t.level)) doc["fluid"]["still_surface_z"] = t.level;
+  doc["discretisation"]["precision"] = t.precision;
   return parseScene(doc, test::scenePath("hydrostatic_quick"));
 }
 
@@ -308,15 +310,21 @@ double resolvedShareAfter(int steps, const TankSetting& tank) {
 // = 0.7 spacings of core growth); under gravity with the absolute pressure it is gone by 0.27 s
 // and reverses (0.327 at 300 steps, -0.315 at 600), the held ring's loss: the background-pressure
 // rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.711 after 600 steps.
+// The same with the pair loops in float (discretisation.precision): a slow eddy is where float's
+// round-off in the pressure sum, against gravity's 9.81 m/s^2, could show; measured FLOAT_SHARE
+// (2026-12-21), held within 0.02 of the double run's share.
 TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutBackgroundPressure) {
   const double without_gravity = resolvedShareAfter(600, {.g = 0.0});
   const double referenced = resolvedShareAfter(600, {.hydrostatic_reference = true});
+  const double in_float =
+      resolvedShareAfter(600, {.hydrostatic_reference = true, .precision = "float"});
   const double absolute = resolvedShareAfter(300, {});
   std::printf(
       "share of a resolved ring's initial flow: 600 steps without gravity %.3f, under gravity "
-      "with the hydrostatic reference %.3f; 300 steps under gravity with the absolute pressure "
-      "%.3f\n",
-      without_gravity, referenced, absolute);
+      "with the hydrostatic reference %.3f (float pair loops %.3f); 300 steps under gravity with "
+      "the absolute pressure %.3f\n",
+      without_gravity, referenced, in_float, absolute);
+  EXPECT_NEAR(in_float, referenced, 0.02);
   EXPECT_GE(without_gravity, 0.7);
   EXPECT_LE(without_gravity, 1.0);
   EXPECT_GE(referenced, 0.65);
