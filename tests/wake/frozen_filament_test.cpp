@@ -311,8 +311,8 @@ double resolvedShareAfter(int steps, const TankSetting& tank) {
 // and reverses (0.327 at 300 steps, -0.315 at 600), the held ring's loss: the background-pressure
 // rigidity stops slow resolved eddies too. With the hydrostatic reference: 0.711 after 600 steps.
 // The same with the pair loops in float (discretisation.precision): a slow eddy is where float's
-// round-off in the pressure sum, against gravity's 9.81 m/s^2, could show; measured FLOAT_SHARE
-// (2026-12-21), held within 0.02 of the double run's share.
+// round-off in the pressure sum, against gravity's 9.81 m/s^2, could show; measured 0.712 against
+// the double run's 0.711 (2026-12-21), held within 0.02 of it.
 TEST(FrozenFilament, ResolvedRingAsInitialFlowDecaysOnlyByViscosityWithoutBackgroundPressure) {
   const double without_gravity = resolvedShareAfter(600, {.g = 0.0});
   const double referenced = resolvedShareAfter(600, {.hydrostatic_reference = true});
