@@ -23,6 +23,9 @@ Not the same in the two (the work per step is; the flows differ in detail):
   viscosity 0.01;
 - the column: here against the x = 0 wall and on the floor; in the peer's scene 0.05 m off its
   wall and 0.02 m above its floor (centred across the box in both).
+Precision: the peer computes in float; this project in double by default, and with --precision
+double float also with its pair loops in float (discretisation.precision), both after the same
+peer run of each repetition.
 Times: the peer reports the mean of its steps ("Average time: SimStep"); this project's steps
 are timed one by one, and both their median after the first 10 and their mean over all steps
 are given, with a ratio for each.
@@ -56,8 +59,8 @@ PEER_SEARCH = re.compile(r"Average time: neighborhood_search: " + NUMBER + " ms"
 PEER_LIQUID = re.compile(r"Number of fluid particles: ([0-9]+)")
 
 
-def our_scene(size: str) -> dict:
-    """This project's side of the dam break (z up)."""
+def our_scene(size: str, precision: str = "double") -> dict:
+    """This project's side of the dam break (z up); `precision` is discretisation.precision."""
     r = SIZES[size]
     s = 2 * r
     return {
@@ -65,7 +68,7 @@ def our_scene(size: str) -> dict:
         "fluid": {"rest_density": 1000.0, "speed_of_sound": 18.7, "tait_exponent": 7,
                   "viscosity_alpha": 0.05, "boundary_viscosity_alpha": 0.05,
                   "clamp_negative_pressure": True},
-        "discretisation": {"support_radius": 2 * s, "spacing": s, "resort_interval": 20},
+        "discretisation": {"support_radius": 2 * s, "spacing": s, "resort_interval": 20, "precision": precision},
         "time": {"mode": "fixed", "dt": DT, "end_time": STEPS * DT, "output_interval": 10.0,
                  "cfl": 0.5, "force_factor": 0.5},
         "tank": {"min": [0, 0, 0], "max": [2.0, 1.0, 1.5], "wall_layers": 2, "open_faces": []},
@@ -105,9 +108,9 @@ def parse_peer_log(text: str) -> dict:
             "liquid": int(liquid.group(1)) if liquid else None}
 
 
-def run_ours(wake_run: Path, size: str, work: Path, threads: int) -> dict:
+def run_ours(wake_run: Path, size: str, work: Path, threads: int, precision: str = "double") -> dict:
     scene = work / f"ours_{size}.json"
-    scene.write_text(json.dumps(our_scene(size)))
+    scene.write_text(json.dumps(our_scene(size, precision)))
     out = work / f"ours_{size}.h5"
     out.unlink(missing_ok=True)
     subprocess.run([str(wake_run), str(scene), "--variant", "wcsph", "--out", str(out),
@@ -135,18 +138,20 @@ def run_peer(peer: Path, size: str, work: Path, threads: int) -> dict:
 
 
 def table(results: dict) -> str:
-    """Markdown: per size, this project's median and mean ms per step, the peer's mean, and the
-    ratios (each the median over repetitions of the per-repetition ratio, with its range)."""
-    rows = ["| size | liquid (ours / peer) | ours, median of steps (median, range) | ours, mean of steps"
-            " | SPlisHSPlasH, mean of steps | ratio of our median to its mean | ratio of means |",
-            "|---|---|---|---|---|---|---|"]
+    """Markdown: per size and precision (results keyed by (size, precision)), this project's
+    median and mean ms per step, the peer's mean, and the ratios (each the median over repetitions
+    of the per-repetition ratio, with its range)."""
+    rows = ["| size | our precision | liquid (ours / peer) | ours, median of steps (median, range)"
+            " | ours, mean of steps | SPlisHSPlasH, mean of steps | ratio of our median to its mean"
+            " | ratio of means |",
+            "|---|---|---|---|---|---|---|---|"]
 
     def ratio_cell(values):
         if not values:
             return "-"
         return f"{statistics.median(values):.3f} ({min(values):.3f}-{max(values):.3f})"
 
-    for size, reps in results.items():
+    for (size, precision), reps in results.items():
         ours = [r["ours"]["ms"] for r in reps]
         ours_mean = [r["ours"]["mean_ms"] for r in reps]
         peered = [r for r in reps if r.get("peer")]
@@ -154,7 +159,8 @@ def table(results: dict) -> str:
         peer_liquid = peered[0]["peer"]["liquid"] if peered and peered[0]["peer"]["liquid"] else None
         liquid = f"{reps[0]['ours']['liquid']:,} / " + (f"{peer_liquid:,}" if peer_liquid else "-")
         peer_cell = f"{statistics.median(peer):.2f}" if peer else "-"
-        rows.append(f"| {size} | {liquid} | {statistics.median(ours):.2f} ({min(ours):.2f}-{max(ours):.2f}) "
+        rows.append(f"| {size} | {precision} | {liquid} "
+                    f"| {statistics.median(ours):.2f} ({min(ours):.2f}-{max(ours):.2f}) "
                     f"| {statistics.median(ours_mean):.2f} | {peer_cell} "
                     f"| {ratio_cell([r['ours']['ms'] / r['peer']['ms'] for r in peered])} "
                     f"| {ratio_cell([r['ours']['mean_ms'] / r['peer']['ms'] for r in peered])} |")
@@ -169,23 +175,25 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", nargs="+", default=["10k", "60k", "240k"], choices=sorted(SIZES))
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--precision", nargs="+", default=["double"], choices=["double", "float"],
+                    help="this project's discretisation.precision; each runs after the same peer run")
     a = ap.parse_args(argv)
     if not a.ours_only and a.peer is None:
         ap.error("--peer PATH (SPlisHSPlasH's SPHSimulator) or --ours-only")
-    results: dict[str, list] = {s: [] for s in a.sizes}
+    results: dict[tuple, list] = {(s, p): [] for s in a.sizes for p in a.precision}
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         for rep in range(a.reps):
             for size in a.sizes:
                 peer = None if a.ours_only else run_peer(a.peer, size, work, a.threads)
-                ours = run_ours(a.wake_run, size, work, a.threads)
-                results[size].append({"ours": ours, "peer": peer})
-                stages = " ".join(f"{k}={v:.2f}" for k, v in ours["stages"].items())
                 search = f" (neighbour search {peer['search_ms']:.2f})" if peer and peer["search_ms"] else ""
                 peer_text = f"SPlisHSPlasH {peer['ms']:.2f} ms{search} | " if peer else ""
-                print(f"{size} rep {rep + 1}: {peer_text}ours {ours['ms']:.2f} ms (mean {ours['mean_ms']:.2f}), "
-                      f"{ours['liquid']} liquid "
-                      f"[{stages}]", flush=True)
+                for precision in a.precision:
+                    ours = run_ours(a.wake_run, size, work, a.threads, precision)
+                    results[(size, precision)].append({"ours": ours, "peer": peer})
+                    stages = " ".join(f"{k}={v:.2f}" for k, v in ours["stages"].items())
+                    print(f"{size} rep {rep + 1}: {peer_text}ours ({precision}) {ours['ms']:.2f} ms "
+                          f"(mean {ours['mean_ms']:.2f}), {ours['liquid']} liquid [{stages}]", flush=True)
     print(table(results))
     return 0
 

@@ -51,9 +51,11 @@ def test_peer_is_required_unless_ours_only():
 
 @pytest.mark.skipif(not WAKE_RUN.exists(), reason=f"wake-run not built at {WAKE_RUN}")
 def test_our_side_runs_and_reports_stages(capsys):
-    assert sbs.main(["--ours-only", "--sizes", "10k", "--reps", "1"]) == 0
+    assert sbs.main(["--ours-only", "--sizes", "10k", "--reps", "1", "--precision", "double", "float"]) == 0
     out = capsys.readouterr().out
-    assert "| 10k | 10,626 / - |" in out and "| - | - | - |" in out
+    assert "| 10k | double | 10,626 / - |" in out and "| - | - | - |" in out
+    assert "| 10k | float | 10,626 / - |" in out
+    assert "ours (float)" in out
     for stage in ("neighbour search", "density", "pressure and viscosity forces"):
         assert f"{stage}=" in out
 
@@ -62,8 +64,8 @@ def test_table_gives_both_ratios_per_repetition():
     def rep(ours, mean, peer):
         return {"ours": {"ms": ours, "mean_ms": mean, "liquid": 59163, "stages": {}},
                 "peer": {"ms": peer, "search_ms": None, "liquid": 59163}}
-    out = sbs.table({"60k": [rep(10.0, 11.0, 40.0), rep(12.0, 12.5, 40.0), rep(9.0, 9.9, 30.0)]})
+    out = sbs.table({("60k", "double"): [rep(10.0, 11.0, 40.0), rep(12.0, 12.5, 40.0), rep(9.0, 9.9, 30.0)]})
     row = out.splitlines()[-1]
     # our medians 10 / 12 / 9, their median 10; ratios 0.25 / 0.30 / 0.30 and 0.275 / 0.3125 / 0.33
-    assert row == ("| 60k | 59,163 / 59,163 | 10.00 (9.00-12.00) | 11.00 | 40.00 "
+    assert row == ("| 60k | double | 59,163 / 59,163 | 10.00 (9.00-12.00) | 11.00 | 40.00 "
                    "| 0.300 (0.250-0.300) | 0.312 (0.275-0.330) |")
