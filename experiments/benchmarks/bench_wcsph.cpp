@@ -114,10 +114,11 @@ void sizesAndKernels(benchmark::internal::Benchmark* b) {
   b->ArgNames({"particles", "threads", "kernel"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
-// Two threads only: the precision's effect, not the scaling, which the cases above measure.
+// 1 and 2 threads: the float loops gain more on one thread (docs/performance.md "Precision").
 void sizesAndPrecisions(benchmark::internal::Benchmark* b) {
   for (long n : {10000L, 60000L, 240000L})
-    for (long p : {0L, 1L}) b->Args({n, 2, p});
+    for (long t : {1L, 2L})
+      for (long p : {0L, 1L}) b->Args({n, t, p});
   b->ArgNames({"particles", "threads", "precision"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
