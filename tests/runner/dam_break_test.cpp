@@ -108,8 +108,8 @@ TEST(DamBreak, FloatPairLoopsKeepTheDoubleRunsFront) {
     by_id[a.state().fluid.id[i]] = a.state().fluid.position[i];
   double separation = 0.0;
   for (std::size_t i = 0; i < by_id.size(); ++i)
-    separation = std::max(separation,
-                          norm(b.state().fluid.position[i] - by_id[b.state().fluid.id[i]]));
+    separation =
+        std::max(separation, norm(b.state().fluid.position[i] - by_id[b.state().fluid.id[i]]));
   std::printf("front difference at most %.4g m; largest separation %.4g m\n", worst, separation);
   RecordProperty("front_difference", std::to_string(worst));
   RecordProperty("separation", std::to_string(separation));

@@ -45,7 +45,7 @@ struct TankCase {
   const char* name;
   const char* kernel;
   const char* pressure_reference;
-  double level = -1.0;  // m, fluid.still_surface_z; < 0: the loader's default
+  double level = -1.0;               // m, fluid.still_surface_z; < 0: the loader's default
   const char* precision = "double";  // discretisation.precision
 };
 
@@ -122,18 +122,15 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Kernels, HydrostaticTank,
-                         testing::Values(TankCase{"cubic_spline", "cubic_spline", "absolute"},
-                                         TankCase{"wendland_c2", "wendland_c2", "absolute"},
-                                         TankCase{"cubic_spline_hydrostatic_reference",
-                                                  "cubic_spline", "hydrostatic", 0.5},
-                                         TankCase{"cubic_spline_hydrostatic_reference_below",
-                                                  "cubic_spline", "hydrostatic"},
-                                         TankCase{"cubic_spline_float", "cubic_spline",
-                                                  "absolute", -1.0, "float"}),
-                         [](const testing::TestParamInfo<TankCase>& c) {
-                           return std::string(c.param.name);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Kernels, HydrostaticTank,
+    testing::Values(
+        TankCase{"cubic_spline", "cubic_spline", "absolute"},
+        TankCase{"wendland_c2", "wendland_c2", "absolute"},
+        TankCase{"cubic_spline_hydrostatic_reference", "cubic_spline", "hydrostatic", 0.5},
+        TankCase{"cubic_spline_hydrostatic_reference_below", "cubic_spline", "hydrostatic"},
+        TankCase{"cubic_spline_float", "cubic_spline", "absolute", -1.0, "float"}),
+    [](const testing::TestParamInfo<TankCase>& c) { return std::string(c.param.name); });
 
 }  // namespace
 }  // namespace wake
