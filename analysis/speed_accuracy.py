@@ -332,6 +332,8 @@ def tank_drifts(run: Run) -> tuple[float, float]:
     g = -p["fluid"]["gravity"][2]
     block = p["liquid_blocks"][0]
     height = block["max"][2] - block["min"][2]
+    if g * height <= 0.0:
+        raise ValueError("tank_drifts needs gravity along -z and a liquid block of positive height")
     m = rho0 * s**3
     volume0, volume_drift, momentum_drift = None, 0.0, 0.0
     t_end = float(run.frame(-1)["time"])
@@ -383,10 +385,14 @@ def precision_rows(tank_paths, dam_paths) -> list[Row]:
         for run in dams:
             t, x = front_history(run)
             ms, total, steps = _cost(run)
+            try:
+                error = front_error(t, x, t_ref, x_ref, interval, length)
+            except ValueError as e:  # frames that do not overlap the double run's
+                print(f"speed_accuracy: precision front of {_precision(run)} left out: {e}", file=sys.stderr)
+                continue
             rows.append(Row("precision, dam-break front", "pair-loop bits", float(PRECISION_BITS[_precision(run)]),
                             int(run.attrs["initial_liquid_count"]), steps, ms, "ms/step", total,
-                            front_error(t, x, t_ref, x_ref, interval, length), "front x_f(t)/L vs the double run",
-                            run is ref))
+                            error, "front x_f(t)/L vs the double run", run is ref))
     return rows
 
 

@@ -298,3 +298,18 @@ def test_precision_rows_tank_errors_drifts_and_front_against_the_double_run(tmp_
     assert [r.value for r in rows[:3]] == [64.0] * 3  # the double run's rows first, whatever the file order
     # Without a double dam-break run there is nothing to compare the front against.
     assert not [r for r in sa.precision_rows([], [dam["float"]]) if "front" in r.trade]
+
+
+def test_precision_front_without_common_times_is_left_out(tmp_path, capsys):
+    dam = {}
+    for precision, offset in (("double", 0.0), ("float", 10.0)):
+        path = _dam_run(tmp_path / f"dam_break_quick_wcsph_precision={precision}.h5", 0.4, 0.0, np.full(20, 2.0))
+        with h5py.File(path, "a") as f:
+            doc = json.loads(f["parameters"].attrs["scene_json"])
+            f["parameters"].attrs["scene_json"] = json.dumps(_precision_params(doc, precision))
+            for name in f["frames"]:
+                f["frames"][name].attrs["time"] += offset  # the float run's frames start after the double's end
+        dam[precision] = path
+    rows = sa.precision_rows([], [dam["double"], dam["float"]])
+    assert [r.value for r in rows] == [64.0]
+    assert "left out" in capsys.readouterr().err

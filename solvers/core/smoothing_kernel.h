@@ -36,8 +36,9 @@ class SmoothingKernel {
   // The spline's two pieces are both evaluated and one is selected, so the pair loops stay free
   // of branches whose outcome changes from pair to pair.
   // T is the arithmetic's type: double, or float for discretisation.precision "float"
-  // (core/sph_parameters.h, Precision); the constants are rounded to T once, so a float call does
-  // no double arithmetic. The double instantiation is the same expression, operation for operation.
+  // (core/sph_parameters.h, Precision); the kernel's constants are converted to T at the top of
+  // the call (loop-invariant, so the compiler lifts them out of a pair loop) and everything per
+  // pair is in T. The double instantiation is the same expression, operation for operation.
   template <class T>
   T value(T r) const {
     static_assert(std::is_floating_point_v<T>, "a kernel argument is a floating-point distance");

@@ -40,8 +40,8 @@ enum class PressureReference { kAbsolute, kHydrostatic };
 //   pressure terms (core/float_mirror.h) and sum each particle's pairs in float; the result is
 //   written back in double. The particle state, the integrator, the neighbour search, the
 //   equation of state and every other stage stay in double: a float position at x = 10 m
-//   resolves 0.95 um, so a particle there moving at 0.01 m/s over dt = 1e-4 s (1 um) would
-//   advance by 0 or 2 ulp instead of 1 um (tests/sph/float_precision_test.cpp).
+//   resolves 0.95 um, so a particle there moving at 0.004 m/s over dt = 1e-4 s (0.4 um, less than
+//   half of that) would not move at all (docs/method_choices.md "Precision").
 enum class Precision { kDouble, kFloat };
 
 struct SphParameters {

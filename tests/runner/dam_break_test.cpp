@@ -81,24 +81,35 @@ double front(const FluidParticles& f) {
   return std::accumulate(x.begin(), x.begin() + 20, 0.0) / 20.0;
 }
 
+// Steps `sim` past time t and returns its front at t exactly, linear between the steps on either
+// side: two runs' adaptive steps do not land on the same times (a step moves the surge ~1.5 mm).
+double frontAt(Simulation& sim, double t) {
+  double t0 = sim.state().time, f0 = front(sim.state().fluid);
+  while (sim.state().time < t) {
+    t0 = sim.state().time, f0 = front(sim.state().fluid);
+    sim.step();
+  }
+  const double t1 = sim.state().time, f1 = front(sim.state().fluid);
+  return t1 > t0 ? f0 + (f1 - f0) * (t - t0) / (t1 - t0) : f1;
+}
+
 // discretisation.precision "float" against the double run of the same scene: the surge front
 // stays within a quarter of a spacing of the double run's over the first 0.4 s (it runs
 // 0.51 -> 1.46 m), at every 0.05 s, while single particles part: float round-off, like any
 // perturbation of a splashing flow, grows. Measured (2026-12-21): front difference at most
-// 1.95 mm (0.08 spacings; 0.3 mm up to 0.25 s), largest particle separation 0.14 m at 0.4 s.
+// 2.15 mm (0.09 spacings; 0.2 mm up to 0.3 s), largest particle separation 0.14 m at 0.4 s.
+// One thread: CTest runs two tests at once on two cores (results do not depend on the count).
 TEST(DamBreak, FloatPairLoopsKeepTheDoubleRunsFront) {
   nlohmann::json doc = test::sceneDocument("dam_break_quick");
   const SceneConfig dbl = parseScene(doc, test::scenePath("dam_break_quick"));
   doc["discretisation"]["precision"] = "float";
   const SceneConfig flt = parseScene(doc, test::scenePath("dam_break_quick"));
-  Simulation a(dbl, "wcsph", makeDefaultRegistry(), 2);
-  Simulation b(flt, "wcsph", makeDefaultRegistry(), 2);
+  Simulation a(dbl, "wcsph", makeDefaultRegistry(), 1);
+  Simulation b(flt, "wcsph", makeDefaultRegistry(), 1);
   double worst = 0.0, last_front = 0.0;
   for (int k = 1; k <= 8; ++k) {
     const double t = 0.05 * k;
-    while (a.state().time < t) a.step();
-    while (b.state().time < t) b.step();
-    const double fa = front(a.state().fluid), fb = front(b.state().fluid);
+    const double fa = frontAt(a, t), fb = frontAt(b, t);
     std::printf("t %.2f s: front %.4f m (double), %.4f m (float)\n", t, fa, fb);
     worst = std::max(worst, std::abs(fa - fb));
     last_front = fa;
