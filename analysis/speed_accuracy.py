@@ -285,8 +285,8 @@ def spacing_rows(paths) -> list[Row]:
     return rows
 
 
-def cfl_rows(paths):
-    """Rows of the cfl trade and the CFL-bound fraction of each run (a dict by cfl)."""
+def _completed(paths) -> list[Run]:
+    """The runs of `paths` whose status is "completed", in order; the others are named on stderr."""
     runs = []
     for p in paths:
         run = read_run(p)
@@ -294,6 +294,12 @@ def cfl_rows(paths):
             print(f"speed_accuracy: {p.name} is {run.attrs.get('status')}, left out", file=sys.stderr)
             continue
         runs.append(run)
+    return runs
+
+
+def cfl_rows(paths):
+    """Rows of the cfl trade and the CFL-bound fraction of each run (a dict by cfl)."""
+    runs = _completed(paths)
     if len(runs) < 2:
         return [], {}
     runs.sort(key=lambda r: r.parameters["time"]["cfl"])
@@ -349,22 +355,12 @@ def tank_drifts(run: Run) -> tuple[float, float]:
     return volume_drift, momentum_drift
 
 
-def _completed(paths) -> list[Run]:
-    runs = []
-    for p in paths:
-        run = read_run(p)
-        if run.attrs.get("status") != "completed":
-            print(f"speed_accuracy: {p.name} is {run.attrs.get('status')}, left out", file=sys.stderr)
-            continue
-        runs.append(run)
-    return sorted(runs, key=lambda r: -PRECISION_BITS[_precision(r)])  # double first
-
-
 def precision_rows(tank_paths, dam_paths) -> list[Row]:
     """Rows of trade 7: per precision, the tank's hydrostatic error and drifts, and the dam-break
     front against the double run (which is the reference; without one, no front rows)."""
     rows = []
-    for run in _completed(tank_paths):
+    by_bits = lambda r: -PRECISION_BITS[_precision(r)]  # noqa: E731  (double first)
+    for run in sorted(_completed(tank_paths), key=by_bits):
         ms, total, steps = _cost(run)
         n, bits = int(run.attrs["initial_liquid_count"]), float(PRECISION_BITS[_precision(run)])
         volume, momentum = tank_drifts(run)
@@ -375,7 +371,7 @@ def precision_rows(tank_paths, dam_paths) -> list[Row]:
                 ("precision, tank momentum", momentum,
                  "max |sum m v| / (M sqrt(g H)) after 10 % of the run, exact 0")):
             rows.append(Row(trade, "pair-loop bits", bits, n, steps, ms, "ms/step", total, error, against))
-    dams = _completed(dam_paths)
+    dams = sorted(_completed(dam_paths), key=by_bits)
     if dams and _precision(dams[0]) == "double":
         ref = dams[0]
         t_ref, x_ref = front_history(ref)
