@@ -214,6 +214,19 @@ def midpoint_velocity(points, nodes, gamma: float, delta: float):
     return gamma / (4 * np.pi) * np.einsum("pk,pkj->pj", w, np.cross(t[None, :, :], r))
 
 
+def midpoint_velocity_sequential(points, nodes, gamma: float, delta: float, dtype=np.float64):
+    """midpoint_velocity with every operation in `dtype` and each point's terms summed one after
+    the other in segment order, as the C++ loop sums them: the arithmetic a float Biot-Savart
+    sum would have (numpy's own sums are pairwise, which hides most of float's error)."""
+    nodes, points = np.asarray(nodes, dtype), np.asarray(points, dtype)
+    a, b = nodes, np.roll(nodes, -1, axis=0)
+    t, m = b - a, dtype(0.5) * (a + b)
+    r = points[:, None, :] - m[None, :, :]
+    w = (np.sum(r * r, axis=2, dtype=dtype) + dtype(delta) ** 2) ** dtype(-1.5)
+    total = np.add.accumulate(w[:, :, None] * np.cross(t[None, :, :], r), axis=1, dtype=dtype)[:, -1, :]
+    return (dtype(gamma / (4 * np.pi)) * total).astype(np.float64)
+
+
 def read_ring_csv(path):
     with open(path) as f:
         return list(csv.DictReader(f))

@@ -313,3 +313,26 @@ def test_precision_front_without_common_times_is_left_out(tmp_path, capsys):
     rows = sa.precision_rows([], [dam["double"], dam["float"]])
     assert [r.value for r in rows] == [64.0]
     assert "left out" in capsys.readouterr().err
+
+
+def test_a_float_biot_savart_sum_stops_the_rings_convergence():
+    """Why the Biot-Savart sums stay in double under discretisation.precision float
+    (docs/method_choices.md "Precision"): the ring's axis velocity by Eq. 10 (R = Gamma = 1,
+    delta = 1e-4, 129 axis points) against the thin ring's closed form. In double the midpoint
+    rule converges at second order (measured 7.8e-6 at N = 1,024, 4.8e-7 at 4,096); summed in
+    float, term after term as the C++ loop does, the round-off of N terms of one sign grows with N
+    (1.6e-5, 4.1e-5; 1.6e-4 at 16,384) and stops the convergence near N = 1,000, where the paper
+    bunny's wake holds 5,600 segments."""
+    pts = sa.ring_axis_points()
+    errors = {}
+    for n in (1024, 4096):
+        a = 2 * np.pi * np.arange(n) / n
+        nodes = np.column_stack([np.cos(a), np.sin(a), np.zeros(n)])
+        for dtype in (np.float64, np.float32):
+            u = sa.midpoint_velocity_sequential(pts, nodes, 1.0, 1e-4, dtype)
+            errors[n, dtype] = sa.axis_error_singular(u, pts)
+    np.testing.assert_allclose(sa.midpoint_velocity_sequential(pts, nodes, 1.0, 1e-4),
+                               sa.midpoint_velocity(pts, nodes, 1.0, 1e-4), rtol=1e-12)
+    assert errors[1024, np.float64] / errors[4096, np.float64] > 12.0  # second order: 16
+    assert errors[4096, np.float32] > errors[1024, np.float32]          # float: no convergence
+    assert errors[4096, np.float32] > 20.0 * errors[4096, np.float64]
