@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
@@ -45,6 +46,34 @@ TEST_P(EveryScene, RunsThreeStepsWithEveryVariant) {
     if (variant == "wcsph") wcsph_speed = st.max_speed;
     ASSERT_GE(wcsph_speed, 0.0) << "the registry lists wcsph first";
     EXPECT_NEAR(st.max_speed, wcsph_speed, 0.01 * wcsph_speed + 1e-3) << variant;
+  }
+}
+
+// discretisation.precision "float" with every variant, on the towed quick cylinder (a moving
+// obstacle: the boundary velocities enter the float friction term): three steps each, no fault,
+// and the largest speed within 1e-4 (relative) and density ratio within 1e-5 of the same variant
+// in double (measured 2026-12-21: at most 8e-6 of 0.250 m/s, and < 1e-6), which catches a float
+// path that computes something else or leaves a term out.
+TEST(EveryVariant, RunsInFloatLikeInDouble) {
+  nlohmann::json doc = nlohmann::json::parse(
+      std::ifstream(std::filesystem::path(WAKE_SCENE_DIR) / "cylinder_moving_quick.json"));
+  const SceneConfig dbl = parseScene(doc, "cylinder_moving_quick.json");
+  doc["discretisation"]["precision"] = "float";
+  const SceneConfig flt = parseScene(doc, "cylinder_moving_quick.json");
+  for (const std::string& variant : makeDefaultRegistry().names()) {
+    Simulation a(dbl, variant, makeDefaultRegistry(), 1);
+    Simulation b(flt, variant, makeDefaultRegistry(), 1);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_NO_THROW(a.step()) << variant << " step " << k;
+      ASSERT_NO_THROW(b.step()) << variant << " step " << k;
+    }
+    const StepStatistics &da = a.state().stats, &fb = b.state().stats;
+    std::printf("%s: max speed %.6f / %.6f m/s, max rho/rho0 %.6f / %.6f (double / float)\n",
+                variant.c_str(), da.max_speed, fb.max_speed, da.max_density_ratio,
+                fb.max_density_ratio);
+    EXPECT_NEAR(fb.max_speed, da.max_speed, 1e-4 * da.max_speed) << variant;
+    EXPECT_NEAR(fb.max_density_ratio, da.max_density_ratio, 1e-5) << variant;
+    EXPECT_EQ(b.liquidInsideObstacles(), 0u) << variant;
   }
 }
 
