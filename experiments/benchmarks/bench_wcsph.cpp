@@ -49,56 +49,51 @@ std::unique_ptr<wake::Simulation> makeBlockByPrecision(const benchmark::State& s
                                        "cubic_spline", st.range(2) == 1 ? "float" : "double");
 }
 
+// `stage` timed on the state of `sim` (a block from makeBlock or makeBlockByPrecision).
 template <class F>
-void runStage(benchmark::State& st, F stage, bool per_kernel = false) {
-  auto sim = makeBlock(st, per_kernel);
+void runStage(benchmark::State& st, std::unique_ptr<wake::Simulation> sim, F stage) {
   for (auto _ : st) stage(sim->state());
   report(st, *sim);
 }
 
+// The whole step of `sim`, every stage of its variant.
+void runSteps(benchmark::State& st, std::unique_ptr<wake::Simulation> sim) {
+  for (auto _ : st) sim->step();
+  report(st, *sim);
+}
+
 void BM_NeighbourSearch(benchmark::State& st) {
-  runStage(st, wake::updateFluidNeighbours);
+  runStage(st, makeBlock(st, false), wake::updateFluidNeighbours);
 }
 void BM_BoundaryNeighbours(benchmark::State& st) {
-  runStage(st, wake::updateBoundaryNeighbours);
+  runStage(st, makeBlock(st, false), wake::updateBoundaryNeighbours);
 }
 void BM_Density(benchmark::State& st) {
-  runStage(st, wake::computeSummationDensity, true);
+  runStage(st, makeBlock(st, true), wake::computeSummationDensity);
 }
 void BM_Forces(benchmark::State& st) {
-  runStage(st, wake::computePressureViscosityForces, true);
+  runStage(st, makeBlock(st, true), wake::computePressureViscosityForces);
 }
 
 // The CSF stage (Eqs. 11-14) on the same block: its colour pass over every particle's
 // neighbours, then curvature and force on the surface set (the block's six faces).
 void BM_SurfaceTension(benchmark::State& st) {
   const wake::Stage stage = wake::makeSurfaceTensionStage(wake::SurfaceTensionParameters{});
-  runStage(st, stage.run);
-}
-
-template <class F>
-void runStageByPrecision(benchmark::State& st, F stage) {
-  auto sim = makeBlockByPrecision(st);
-  for (auto _ : st) stage(sim->state());
-  report(st, *sim);
+  runStage(st, makeBlock(st, false), stage.run);
 }
 
 void BM_DensityByPrecision(benchmark::State& st) {
-  runStageByPrecision(st, wake::computeSummationDensity);
+  runStage(st, makeBlockByPrecision(st), wake::computeSummationDensity);
 }
 void BM_ForcesByPrecision(benchmark::State& st) {
-  runStageByPrecision(st, wake::computePressureViscosityForces);
+  runStage(st, makeBlockByPrecision(st), wake::computePressureViscosityForces);
 }
 void BM_FullStepByPrecision(benchmark::State& st) {
-  auto sim = makeBlockByPrecision(st);
-  for (auto _ : st) sim->step();
-  report(st, *sim);
+  runSteps(st, makeBlockByPrecision(st));
 }
 
 void BM_FullStep(benchmark::State& st) {
-  auto sim = makeBlock(st, true);
-  for (auto _ : st) sim->step();
-  report(st, *sim);
+  runSteps(st, makeBlock(st, true));
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

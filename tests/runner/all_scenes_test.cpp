@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene_paths.h"
 #include "variants/variant_registry.h"
 
 namespace wake {
@@ -55,11 +55,10 @@ TEST_P(EveryScene, RunsThreeStepsWithEveryVariant) {
 // in double (measured 2026-12-21: at most 8e-6 of 0.250 m/s, and < 1e-6), which catches a float
 // path that computes something else or leaves a term out.
 TEST(EveryVariant, RunsInFloatLikeInDouble) {
-  nlohmann::json doc = nlohmann::json::parse(
-      std::ifstream(std::filesystem::path(WAKE_SCENE_DIR) / "cylinder_moving_quick.json"));
-  const SceneConfig dbl = parseScene(doc, "cylinder_moving_quick.json");
+  nlohmann::json doc = test::sceneDocument("cylinder_moving_quick");
+  const SceneConfig dbl = parseScene(doc, test::scenePath("cylinder_moving_quick"));
   doc["discretisation"]["precision"] = "float";
-  const SceneConfig flt = parseScene(doc, "cylinder_moving_quick.json");
+  const SceneConfig flt = parseScene(doc, test::scenePath("cylinder_moving_quick"));
   for (const std::string& variant : makeDefaultRegistry().names()) {
     Simulation a(dbl, variant, makeDefaultRegistry(), 1);
     Simulation b(flt, variant, makeDefaultRegistry(), 1);

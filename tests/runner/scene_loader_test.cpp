@@ -1,6 +1,9 @@
 // Scene validation: every bad input names the file, the key and what is allowed.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "runner/json_reader.h"
 #include "runner/scene_config.h"
 #include "runner/scene_error.h"
@@ -46,34 +49,38 @@ TEST(SceneLoader, DefaultsAreRecordedInTheResolvedParameters) {
   EXPECT_EQ(s.resolved["time"]["mode"], "adaptive");
 }
 
-TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
-  SceneConfig s = parseScene(minimalScene(), "scene.json");
-  EXPECT_EQ(s.sph.kernel_shape, KernelShape::kCubicSpline);
-  EXPECT_EQ(s.resolved["discretisation"]["kernel"], "cubic_spline");
+// A discretisation choice `key`: without it the scene reads `fallback` and records it; with
+// `other` it reads and records that; `bad` is refused with an error naming the key and `other`
+// among the allowed values. Returns the scenes read without the key and with `other`.
+std::pair<SceneConfig, SceneConfig> expectDiscretisationChoice(const std::string& key,
+                                                               const std::string& fallback,
+                                                               const std::string& other,
+                                                               const std::string& bad) {
+  SceneConfig defaults = parseScene(minimalScene(), "scene.json");
+  EXPECT_EQ(defaults.resolved["discretisation"][key], fallback);
   nlohmann::json doc = minimalScene();
-  doc["discretisation"]["kernel"] = "wendland_c2";
-  s = parseScene(doc, "scene.json");
-  EXPECT_EQ(s.sph.kernel_shape, KernelShape::kWendlandC2);
-  EXPECT_EQ(s.resolved["discretisation"]["kernel"], "wendland_c2");
-  doc["discretisation"]["kernel"] = "gaussian";
+  doc["discretisation"][key] = other;
+  SceneConfig chosen = parseScene(doc, "scene.json");
+  EXPECT_EQ(chosen.resolved["discretisation"][key], other);
+  doc["discretisation"][key] = bad;
   const std::string e = errorOf(doc);
-  EXPECT_NE(e.find("'discretisation.kernel'"), std::string::npos) << e;
-  EXPECT_NE(e.find("wendland_c2"), std::string::npos) << e;
+  EXPECT_NE(e.find("'discretisation." + key + "'"), std::string::npos) << e;
+  EXPECT_NE(e.find(other), std::string::npos) << e;
+  return {defaults, chosen};
+}
+
+TEST(SceneLoader, KernelShapeIsAChoiceRecordedWithTheParameters) {
+  const auto [defaults, chosen] =
+      expectDiscretisationChoice("kernel", "cubic_spline", "wendland_c2", "gaussian");
+  EXPECT_EQ(defaults.sph.kernel_shape, KernelShape::kCubicSpline);
+  EXPECT_EQ(chosen.sph.kernel_shape, KernelShape::kWendlandC2);
 }
 
 TEST(SceneLoader, PrecisionIsAChoiceRecordedWithTheParameters) {
-  SceneConfig s = parseScene(minimalScene(), "scene.json");
-  EXPECT_EQ(s.sph.precision, Precision::kDouble);
-  EXPECT_EQ(s.resolved["discretisation"]["precision"], "double");
-  nlohmann::json doc = minimalScene();
-  doc["discretisation"]["precision"] = "float";
-  s = parseScene(doc, "scene.json");
-  EXPECT_EQ(s.sph.precision, Precision::kFloat);
-  EXPECT_EQ(s.resolved["discretisation"]["precision"], "float");
-  doc["discretisation"]["precision"] = "half";
-  const std::string e = errorOf(doc);
-  EXPECT_NE(e.find("'discretisation.precision'"), std::string::npos) << e;
-  EXPECT_NE(e.find("float"), std::string::npos) << e;
+  const auto [defaults, chosen] =
+      expectDiscretisationChoice("precision", "double", "float", "half");
+  EXPECT_EQ(defaults.sph.precision, Precision::kDouble);
+  EXPECT_EQ(chosen.sph.precision, Precision::kFloat);
 }
 
 // fluid.pressure_reference: absolute by default (no level recorded); hydrostatic takes its level

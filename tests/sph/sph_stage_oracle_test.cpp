@@ -452,6 +452,17 @@ TEST(SphStageOracle, GhostBoundaryPressureIsTheScaledLiquidSum) {
   EXPECT_GT(pressed, 10);  // positive ghost pressures exist: the comparison is not all zeros
 }
 
+// The force tests' inputs on a makeState state: ghost fill scale 6 on the floor's top layer (0
+// below: no ghost pressure there) and, with `induced`, a wake's u' on every other liquid particle.
+void setForceInputs(SimulationState& state, bool induced) {
+  BoundaryParticles& b = state.boundary;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
+  FluidParticles& f = state.fluid;
+  for (std::size_t i = 0; induced && i < f.size(); i += 2)
+    f.induced_velocity[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
+}
+
 // pressure_viscosity_forces.h against oracleAccelerations, for the three boundary pressure modes,
 // and with a wake's u' on every other particle (the viscosity acting on v - u', or on v when
 // viscosity_on_induced). Negative pressures are kept (clamp_negative_pressure false), so both signs
@@ -494,12 +505,9 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
       std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
       state->sph.still_surface_z = z[z.size() / 2] + 0.3 * kSpacing;
     }
+    setForceInputs(*state, c.induced);
     BoundaryParticles& b = state->boundary;
-    for (std::size_t k = 0; k < b.size(); ++k)
-      b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
     FluidParticles& f = state->fluid;
-    for (std::size_t i = 0; c.induced && i < f.size(); i += 2)
-      f.induced_velocity[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
     runForceStages(*state);
     if (c.mode == BoundaryPressure::kGhost) {
       EXPECT_GT(std::count_if(b.pressure.begin(), b.pressure.end(), [](double p) { return p > 0; }),
@@ -567,12 +575,9 @@ TEST(SphStageOracle, FloatPairSumsAreTheOraclesToFloatRoundOff) {
     params.still_surface_z = 0.15;  // through the 0.3 m block
     params.precision = Precision::kFloat;
     auto state = makeState(params, true);
+    setForceInputs(*state, true);
     BoundaryParticles& b = state->boundary;
-    for (std::size_t k = 0; k < b.size(); ++k)
-      b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
     FluidParticles& f = state->fluid;
-    for (std::size_t i = 0; i < f.size(); i += 2)
-      f.induced_velocity[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
     runForceStages(*state);
     const double h = params.support_radius;
     const std::vector<double> psi = oraclePsi(b, params.rest_density, h, c.shape);
