@@ -181,6 +181,16 @@ def front_error(t, x, t_ref, x_ref, interval: float, length: float) -> float:
     return float(np.max(np.abs(np.interp(tc, t, x) - np.interp(tc, t_ref, x_ref))) / length)
 
 
+def front_against(ref: Run):
+    """A function of a run: front_error of its front against `ref`'s, at `ref`'s frame interval,
+    relative to `ref`'s column length along x (raises ValueError without two common times)."""
+    t_ref, x_ref = front_history(ref)
+    block = ref.parameters["liquid_blocks"][0]
+    length = block["max"][0] - block["min"][0]
+    interval = ref.parameters["time"]["output_interval"]
+    return lambda run: front_error(*front_history(run), t_ref, x_ref, interval, length)
+
+
 def cfl_bound_fraction(run: Run) -> float:
     """Fraction of steps whose dt is the CFL bound."""
     s = run.steps
@@ -317,18 +327,14 @@ def cfl_rows(paths):
         return [], {}
     runs.sort(key=lambda r: r.parameters["time"]["cfl"])
     ref = runs[0]
-    t_ref, x_ref = front_history(ref)
-    block = ref.parameters["liquid_blocks"][0]
-    length = block["max"][0] - block["min"][0]
-    interval = ref.parameters["time"]["output_interval"]
+    against = front_against(ref)
     rows, fractions = [], {}
     for run in runs:
         cfl = run.parameters["time"]["cfl"]
-        t, x = front_history(run)
         ms, total, steps = _cost(run)
         fractions[cfl] = cfl_bound_fraction(run)
         rows.append(Row("time step (cfl)", "time.cfl", cfl, int(run.attrs["initial_liquid_count"]), steps, ms,
-                        "ms/step", total, front_error(t, x, t_ref, x_ref, interval, length),
+                        "ms/step", total, against(run),
                         f"front x_f(t)/L vs cfl={ref.parameters['time']['cfl']:g} run", run is ref))
     return rows, fractions
 
@@ -387,15 +393,11 @@ def precision_rows(tank_paths, dam_paths) -> list[Row]:
     dams = sorted(_completed(dam_paths), key=by_bits)
     if dams and _precision(dams[0]) == "double":
         ref = dams[0]
-        t_ref, x_ref = front_history(ref)
-        block = ref.parameters["liquid_blocks"][0]
-        length = block["max"][0] - block["min"][0]
-        interval = ref.parameters["time"]["output_interval"]
+        against = front_against(ref)
         for run in dams:
-            t, x = front_history(run)
             ms, total, steps = _cost(run)
             try:
-                error = front_error(t, x, t_ref, x_ref, interval, length)
+                error = against(run)
             except ValueError as e:  # frames that do not overlap the double run's
                 print(f"speed_accuracy: precision front of {_precision(run)} left out: {e}", file=sys.stderr)
                 continue
