@@ -82,6 +82,22 @@ def read_run(path) -> Run:
     return Run(path, attrs, parameters, steps, stage_names, frame_names)
 
 
+def scene_run_paths(results, scene: str, order=()) -> dict:
+    """{label: path} of the runs <scene>_<label>.h5 in `results` (label: the variant, or a
+    variant with a setting, e.g. filament_sections): the labels of `order` first, in that order,
+    then every other one sorted, so a newly registered variant's runs are picked up too. Files
+    whose run is of another scene (a longer scene name with this one as its prefix) are left out."""
+    results = Path(results)
+    found = {}
+    for p in sorted(results.glob(f"{scene}_*.h5")):
+        with h5py.File(p, "r") as f:
+            if _text(f.attrs.get("scene_name", "")) != scene:
+                continue
+        found[p.stem[len(scene) + 1:]] = p
+    first = [v for v in order if v in found]
+    return {v: found[v] for v in first + sorted(v for v in found if v not in first)}
+
+
 def median_stage_ms(run: Run, warmup: int = 10) -> dict:
     """Median wall-clock ms per step of each Table 1 column and of the total, after `warmup` steps.
 

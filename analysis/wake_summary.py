@@ -38,7 +38,7 @@ from analysis.wake_ranking import ranking_report  # noqa: E402
 from analysis.surface_metrics import frame_region, surface_stats  # noqa: E402
 from analysis.table_writer import write_tables  # noqa: E402
 from analysis.wake_metrics import frame_metrics, in_box  # noqa: E402
-from analysis.wake_results import flow_direction, read_run  # noqa: E402
+from analysis.wake_results import flow_direction, read_run, scene_run_paths  # noqa: E402
 
 VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st",
                  "vorticity_confinement", "micropolar",
@@ -105,8 +105,8 @@ def second_half_means(rows: list[dict]) -> dict:
 
 
 def runs_of(results: Path, scene: str) -> dict:
-    found = {v: results / f"{scene}_{v}.h5" for v in VARIANT_ORDER}
-    return {v: p for v, p in found.items() if p.exists()}
+    """{label: path}: VARIANT_ORDER first, then any other variant's runs of the scene."""
+    return scene_run_paths(results, scene, VARIANT_ORDER)
 
 
 def summarise(results, scene, out) -> str:

@@ -25,3 +25,17 @@ def test_frame_returns_groups_as_nested_dicts(tmp_path):
     plain = read_run(write_scene_run(tmp_path / "w.h5", "wcsph", frames=1)).frame(0)
     assert "filaments" not in plain and "vortex_particles" not in plain
     assert run.steps["filaments_alive"][0] == 3 and "total_circulation" in run.steps
+
+
+def test_scene_run_paths_orders_known_variants_first_and_keeps_new_ones(tmp_path):
+    """A newly registered variant's runs are found beside the known ones; a scene whose name has
+    this one as its prefix is not mixed in."""
+    from analysis.wake_results import scene_run_paths
+    for label in ("wcsph", "filament", "aging", "filament_sections"):
+        write_scene_run(tmp_path / f"cylinder_static_quick_{label}.h5", "filament" if "fil" in label
+                        else "wcsph", frames=1)
+    write_scene_run(tmp_path / "cylinder_static_quick_wide_wcsph.h5", "wcsph",
+                    scene="cylinder_static_quick_wide", frames=1)
+    found = scene_run_paths(tmp_path, "cylinder_static_quick", ("filament", "wcsph"))
+    assert list(found) == ["filament", "wcsph", "aging", "filament_sections"]
+    assert found["aging"].name == "cylinder_static_quick_aging.h5"

@@ -30,7 +30,7 @@ std::unique_ptr<wake::Simulation> makeBlock(long particles, int threads) {
   for (std::size_t i = 0; i < f.size(); ++i) {
     const wake::Vec3 x = f.position[i];
     f.velocity[i] = {0.3 * x.y - 0.1 * x.z, -0.3 * x.x + 0.2 * x.z * x.z, 0.05 * x.x * x.y};
-    f.micro_rotation[i] = {0.1 * x.z, 0.2 * x.x, -0.1 * x.y};
+    f.declare(wake::kMicroRotation)[i] = {0.1 * x.z, 0.2 * x.x, -0.1 * x.y};
   }
   return sim;
 }

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "core/vec3.h"
@@ -34,6 +35,27 @@ pybind11::array scalarView(const std::vector<T>& v, pybind11::handle owner) {
   const std::vector<pybind11::ssize_t> shape = {static_cast<pybind11::ssize_t>(v.size())};
   if (v.empty()) return markReadOnly(pybind11::array_t<T>(shape));
   return markReadOnly(pybind11::array_t<T>(shape, {sizeof(T)}, v.data(), owner));
+}
+
+// A view of a declared column of any value type: (N, 3) float64 for Vec3, else (N,).
+template <typename T>
+pybind11::array columnView(const std::vector<T>& v, pybind11::handle owner) {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    return vectorView(v, owner);
+  } else {
+    return scalarView(v, owner);
+  }
+}
+
+// A copy of a column, shaped as columnView's (for elements, which change size every step).
+template <typename T>
+pybind11::array columnCopy(const std::vector<T>& v) {
+  const auto n = static_cast<pybind11::ssize_t>(v.size());
+  if constexpr (std::is_same_v<T, Vec3>) {
+    return pybind11::array_t<double>({n, pybind11::ssize_t{3}}, v.empty() ? nullptr : &v[0].x);
+  } else {
+    return pybind11::array_t<T>(n, v.data());
+  }
 }
 
 }  // namespace wake::python

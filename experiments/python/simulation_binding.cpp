@@ -11,23 +11,28 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include "array_views.h"
 #include "bindings.h"
+#include "core/induced_velocity.h"
 #include "core/timing_column.h"
 #include "runner/hdf5_output.h"
 #include "runner/run_loop.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
 #include "sph/energy_budget.h"
-#include "surface/surface_tension_field.h"
+#include "surface/csf_surface_tension.h"
+#include "turbulence/micropolar.h"
 #include "variants/variant_registry.h"
+#include "wake/wake_outputs.h"
 #include "wake/wake_state.h"
 
 namespace py = pybind11;
@@ -171,6 +176,25 @@ const SimulationState& stateOf(const py::object& self) {
   return self.cast<const PySimulation&>().sim().state();
 }
 
+// The per-frame columns of an element group as a dict of numpy copies.
+py::dict frameColumns(const std::vector<NamedColumn>& columns) {
+  py::dict out;
+  for (const NamedColumn& c : columns)
+    if (c.info.has(kPerFrame))
+      out[py::str(std::string(c.info.name))] =
+          std::visit([](const auto& v) { return columnCopy(v); }, c.values);
+  return out;
+}
+
+// A declared liquid field as a view, or (N, 3) zeros (a copy) when the variant has no such stage.
+py::array attachedOrZeros(const py::object& s, const ParticleField<Vec3>& key) {
+  const FluidParticles& f = stateOf(s).fluid;
+  if (const std::vector<Vec3>* v = f.find(key)) return vectorView(*v, s);
+  py::array_t<double> zeros({static_cast<py::ssize_t>(f.size()), py::ssize_t{3}});
+  std::fill(zeros.mutable_data(), zeros.mutable_data() + zeros.size(), 0.0);
+  return markReadOnly(zeros);
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& m) {
@@ -278,29 +302,78 @@ read the property again afterwards; a view taken before must not be used.)");
       "(B,) float64, m^3");
   c.def_property_readonly(
       "induced_velocities",
-      [](const py::object& s) { return vectorView(stateOf(s).fluid.induced_velocity, s); },
-      "(N, 3) float64, m/s: the part of `velocities` the wake synthesis added (Eq. 9's u')");
+      [](const py::object& s) { return attachedOrZeros(s, kInducedVelocity); },
+      "(N, 3) float64, m/s: the part of `velocities` the wake synthesis added (Eq. 9's u'); "
+      "zeros for variants without wake synthesis");
   c.def_property_readonly(
-      "micro_rotations",
-      [](const py::object& s) { return vectorView(stateOf(s).fluid.micro_rotation, s); },
+      "micro_rotations", [](const py::object& s) { return attachedOrZeros(s, kMicroRotation); },
       "(N, 3) float64, rad/s: the micropolar variant's micro-rotation (zero for the others)");
+  c.def(
+      "field_names",
+      [](const py::object& s) {
+        std::vector<std::string> names;
+        FluidParticles::forEachColumn(stateOf(s).fluid, [&](const FieldInfo& info, const auto&) {
+          names.emplace_back(info.name);
+        });
+        return names;
+      },
+      "Names of the liquid's fields: the SPH fields, then those the variant's stages declare.");
+  c.def(
+      "field",
+      [](const py::object& s, const std::string& name) {
+        py::object out = py::none();
+        FluidParticles::forEachColumn(stateOf(s).fluid,
+                                      [&](const FieldInfo& info, const auto& column) {
+                                        if (info.name == name) out = columnView(column, s);
+                                      });
+        if (out.is_none()) throw py::key_error("no liquid field '" + name + "'");
+        return out;
+      },
+      py::arg("name"),
+      "A liquid field by name (field_names()) as a read-only view, one row per particle in "
+      "slot order.");
+  c.def(
+      "step_counters",
+      [](const py::object& s) {
+        py::dict out;
+        const SimulationState& state = stateOf(s);
+        for (const StepCounter& counter : state.fields.counters())
+          out[py::str(std::string(counter.info.name))] = counter.value(state);
+        return out;
+      },
+      "The variant's declared step counters after the last step (the output's step columns "
+      "after dt_force).");
+  c.def(
+      "element_groups",
+      [](const py::object& s) {
+        std::vector<std::string> names;
+        for (const ElementGroup& g : stateOf(s).fields.groups()) names.push_back(g.name);
+        return names;
+      },
+      "Names of the variant's element groups (\"\" is the frame itself: separation_points).");
+  c.def(
+      "elements",
+      [](const py::object& s, const std::string& name) {
+        const SimulationState& state = stateOf(s);
+        const ElementGroup* g = state.fields.findGroup(name);
+        if (!g) throw py::key_error("no element group '" + name + "'");
+        return frameColumns(g->columns(state));
+      },
+      py::arg("name"), "Copies of an element group's per-frame columns, as a frame stores them.");
 
   // Wake elements change size every step, so these return copies, not views.
   c.def(
       "wake_diagnostics",
       [](const py::object& s) {
-        const WakeDiagnostics& d = wakeState(stateOf(s)).diagnostics;
+        // Every wake counter (both element models) and the surface tension one, zero for a
+        // variant without the stage.
+        const SimulationState& state = stateOf(s);
         py::dict out;
-        out["separation_points"] = d.separation_points;
-        out["elements_emitted"] = d.elements_emitted;
-        out["filaments_alive"] = d.filaments_alive;
-        out["filament_nodes"] = d.filament_nodes;
-        out["vortex_particles"] = d.vortex_particles;
-        out["liquid_in_region"] = d.liquid_in_region;
-        const auto* st = stateOf(s).components.find<SurfaceTensionDiagnostics>();
-        out["surface_particles"] = st ? st->surface_particles : 0;
-        out["total_circulation"] = d.total_circulation;
-        out["max_induced_speed"] = d.max_induced_speed;
+        for (const WakeElements e : {WakeElements::kFilaments, WakeElements::kVortexParticles})
+          for (const StepCounter& counter : wakeCounters(e))
+            out[py::str(std::string(counter.info.name))] = counter.value(state);
+        const StepCounter surface = surfaceParticlesCounter();
+        out[py::str(std::string(surface.info.name))] = surface.value(state);
         return out;
       },
       "What the wake and surface tension stages did in the last step (the output's step columns).");
@@ -315,37 +388,13 @@ read the property again afterwards; a view taken before must not be used.)");
       "variant has no wake stage or the scene no obstacle.");
   c.def(
       "filaments",
-      [](const py::object& s) {
-        const FilamentSet& f = wakeState(stateOf(s)).filaments;
-        std::vector<Vec3> nodes(f.nodes().begin(), f.nodes().end());
-        std::vector<std::uint8_t> enabled(f.segmentEnabled().begin(), f.segmentEnabled().end());
-        const FilamentColumns columns = filamentColumns(f);
-        py::dict out;
-        out["nodes"] = py::array_t<double>({static_cast<py::ssize_t>(nodes.size()), py::ssize_t{3}},
-                                           &nodes.data()->x);
-        out["segment_enabled"] = py::array_t<std::uint8_t>(enabled.size(), enabled.data());
-        out["first"] = py::array_t<std::uint64_t>(columns.first.size(), columns.first.data());
-        out["count"] = py::array_t<std::uint64_t>(columns.count.size(), columns.count.data());
-        out["circulation"] =
-            py::array_t<double>(columns.circulation.size(), columns.circulation.data());
-        out["core_radius"] =
-            py::array_t<double>(columns.core_radius.size(), columns.core_radius.data());
-        return out;
-      },
+      [](const py::object& s) { return frameColumns(filamentColumns(wakeState(stateOf(s)))); },
       "Copies of the alive filaments, the output's `filaments` group: nodes (M, 3) m, "
       "segment_enabled (M,), first, count, circulation (m^2/s), core_radius (m) per filament.");
   c.def(
       "vortex_particles",
       [](const py::object& s) {
-        const VortexParticles& v = wakeState(stateOf(s)).vortex_particles;
-        const auto n = static_cast<py::ssize_t>(v.size());
-        py::dict out;
-        out["positions"] = py::array_t<double>({n, py::ssize_t{3}},
-                                               v.position.empty() ? nullptr : &v.position[0].x);
-        out["vorticity"] =
-            py::array_t<double>({n, py::ssize_t{3}}, v.omega.empty() ? nullptr : &v.omega[0].x);
-        out["volume"] = py::array_t<double>(v.volume.size(), v.volume.data());
-        return out;
+        return frameColumns(vortexParticleColumns(wakeState(stateOf(s))));
       },
       "Copies of the alive vortex particles: positions (P, 3) m, vorticity (P, 3) 1/s, "
       "volume (P,) m^3.");

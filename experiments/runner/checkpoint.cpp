@@ -5,15 +5,16 @@
 #include <filesystem>
 #include <fstream>
 #include <type_traits>
+#include <variant>
 
 #include "runner/simulation.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'A', 'K', 'E', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kVersion = 3;  // 2: wake synthesis state, 3: micro-rotation
+// 2: wake synthesis state, 3: micro-rotation, 4: declared fields stored by name
+constexpr std::uint32_t kVersion = 4;
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::size_t kHeaderSize = sizeof kMagic + 2 * sizeof(std::uint32_t) + 2 * 8;
 
@@ -25,6 +26,14 @@ std::uint64_t fnv1a(const std::string& bytes) {
   }
   return h;
 }
+
+// A stored column's type tag is its Column alternative's index, so the format fixes their order.
+static_assert(std::is_same_v<std::variant_alternative_t<0, Column>, std::vector<double>>);
+static_assert(std::is_same_v<std::variant_alternative_t<1, Column>, std::vector<Vec3>>);
+static_assert(std::is_same_v<std::variant_alternative_t<2, Column>, std::vector<std::uint8_t>>);
+static_assert(std::is_same_v<std::variant_alternative_t<3, Column>, std::vector<std::uint32_t>>);
+static_assert(std::is_same_v<std::variant_alternative_t<4, Column>, std::vector<std::uint64_t>>);
+static_assert(std::variant_size_v<Column> == 5);
 
 // Appends trivially copyable values and arrays of them to a byte string.
 class ByteWriter {
@@ -42,6 +51,16 @@ class ByteWriter {
   void putString(const std::string& s) {
     put<std::uint64_t>(s.size());
     bytes_.append(s);
+  }
+  // Name, value type (the Column alternative) and values.
+  void putColumn(const StoredColumn& c) {
+    putString(c.name);
+    put<std::uint8_t>(static_cast<std::uint8_t>(c.values.index()));
+    std::visit([&](const auto& v) { putArray(v); }, c.values);
+  }
+  void putColumns(const std::vector<StoredColumn>& columns) {
+    put<std::uint64_t>(columns.size());
+    for (const StoredColumn& c : columns) putColumn(c);
   }
   const std::string& bytes() const { return bytes_; }
 
@@ -73,6 +92,37 @@ class ByteReader {
     if (n > bytes_.size() - offset_) fail("a string runs past the end");
     return std::string(take(n), n);
   }
+  StoredColumn getColumn() {
+    StoredColumn c;
+    c.name = getString();
+    switch (get<std::uint8_t>()) {
+      case 0:
+        c.values = getArray<double>();
+        break;
+      case 1:
+        c.values = getArray<Vec3>();
+        break;
+      case 2:
+        c.values = getArray<std::uint8_t>();
+        break;
+      case 3:
+        c.values = getArray<std::uint32_t>();
+        break;
+      case 4:
+        c.values = getArray<std::uint64_t>();
+        break;
+      default:
+        fail("column '" + c.name + "' has an unknown value type");
+    }
+    return c;
+  }
+  std::vector<StoredColumn> getColumns() {
+    const auto n = get<std::uint64_t>();
+    if (n > bytes_.size() - offset_) fail("a column count runs past the end");
+    std::vector<StoredColumn> columns;
+    for (std::uint64_t k = 0; k < n; ++k) columns.push_back(getColumn());
+    return columns;
+  }
   bool atEnd() const { return offset_ == bytes_.size(); }
   [[noreturn]] void fail(const std::string& what) const {
     throw CheckpointError(path_ + ": damaged checkpoint: " + what);
@@ -102,16 +152,7 @@ std::string payloadOf(const Checkpoint& c) {
   w.put(c.time);
   w.put(c.dt);
   w.put(c.stats);
-  const FluidParticles& f = c.fluid;
-  w.putArray(f.position);
-  w.putArray(f.velocity);
-  w.putArray(f.acceleration);
-  w.putArray(f.mass);
-  w.putArray(f.density);
-  w.putArray(f.pressure);
-  w.putArray(f.id);
-  w.putArray(f.induced_velocity);
-  w.putArray(f.micro_rotation);
+  w.putColumns(c.liquid);
   w.putArray(c.boundary_position);
   w.putArray(c.boundary_velocity);
   w.putArray(c.boundary_volume);
@@ -131,16 +172,11 @@ std::string payloadOf(const Checkpoint& c) {
     w.put(ch.injected);
     w.put(ch.removed);
   }
-  w.put(c.next_emission_time);
-  std::vector<Filament> filaments(c.filaments.filaments().begin(), c.filaments.filaments().end());
-  w.putArray(filaments);
-  w.putArray(std::vector<Vec3>(c.filaments.nodes().begin(), c.filaments.nodes().end()));
-  w.putArray(std::vector<std::uint8_t>(c.filaments.segmentEnabled().begin(),
-                                       c.filaments.segmentEnabled().end()));
-  w.putArray(c.vortex_particles.position);
-  w.putArray(c.vortex_particles.omega);
-  w.putArray(c.vortex_particles.volume);
-  w.putArray(c.vortex_particles.birth_time);
+  w.put<std::uint64_t>(c.groups.size());
+  for (const StoredGroup& g : c.groups) {
+    w.putString(g.name);
+    w.putColumns(g.columns);
+  }
   return w.bytes();
 }
 
@@ -157,21 +193,10 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
   c.time = r.get<double>();
   c.dt = r.get<double>();
   c.stats = r.get<StepStatistics>();
-  FluidParticles& f = c.fluid;
-  f.position = r.getArray<Vec3>();
-  f.velocity = r.getArray<Vec3>();
-  f.acceleration = r.getArray<Vec3>();
-  f.mass = r.getArray<double>();
-  f.density = r.getArray<double>();
-  f.pressure = r.getArray<double>();
-  f.id = r.getArray<std::uint32_t>();
-  f.induced_velocity = r.getArray<Vec3>();
-  f.micro_rotation = r.getArray<Vec3>();
-  const std::size_t n = f.position.size();
-  if (f.velocity.size() != n || f.acceleration.size() != n || f.mass.size() != n ||
-      f.density.size() != n || f.pressure.size() != n || f.id.size() != n ||
-      f.induced_velocity.size() != n || f.micro_rotation.size() != n)
-    r.fail("liquid arrays of different lengths");
+  c.liquid = r.getColumns();
+  for (const StoredColumn& col : c.liquid)
+    if (rowsOf(col.values) != rowsOf(c.liquid.front().values))
+      r.fail("liquid arrays of different lengths");
   c.boundary_position = r.getArray<Vec3>();
   c.boundary_velocity = r.getArray<Vec3>();
   c.boundary_volume = r.getArray<double>();
@@ -195,31 +220,14 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
     ch.removed = r.get<std::uint64_t>();
     c.channel = std::move(ch);
   }
-  c.next_emission_time = r.get<double>();
-  const auto filaments = r.getArray<Filament>();
-  const auto nodes = r.getArray<Vec3>();
-  const auto enabled = r.getArray<std::uint8_t>();
-  if (enabled.size() != nodes.size()) r.fail("filament nodes and segment flags differ in length");
-  for (const Filament& fil : filaments) {
-    if (fil.node_count < 2 || fil.first_node + fil.node_count > nodes.size())
-      r.fail("a filament's nodes lie outside the node array");
-    try {
-      c.filaments.add(
-          std::span<const Vec3>(nodes).subspan(fil.first_node, fil.node_count), fil.circulation,
-          fil.core_radius,
-          std::span<const std::uint8_t>(enabled).subspan(fil.first_node, fil.node_count));
-    } catch (const std::invalid_argument& e) {
-      r.fail(std::string("a filament is invalid: ") + e.what());
-    }
+  const auto groups = r.get<std::uint64_t>();
+  if (groups > payload.size()) r.fail("a group count runs past the end");
+  for (std::uint64_t k = 0; k < groups; ++k) {
+    StoredGroup g;
+    g.name = r.getString();
+    g.columns = r.getColumns();
+    c.groups.push_back(std::move(g));
   }
-  VortexParticles& vp = c.vortex_particles;
-  vp.position = r.getArray<Vec3>();
-  vp.omega = r.getArray<Vec3>();
-  vp.volume = r.getArray<double>();
-  vp.birth_time = r.getArray<double>();
-  if (vp.omega.size() != vp.size() || vp.volume.size() != vp.size() ||
-      vp.birth_time.size() != vp.size())
-    r.fail("vortex particle arrays of different lengths");
   if (!r.atEnd()) r.fail("bytes after the last field");
   return c;
 }
@@ -243,16 +251,22 @@ Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double 
   c.time = s.time;
   c.dt = s.dt;
   c.stats = s.stats;
-  c.fluid = s.fluid;
+  FluidParticles::forEachColumn(s.fluid, [&](const FieldInfo& info, const auto& column) {
+    if (info.has(kInCheckpoint)) c.liquid.push_back({std::string(info.name), column});
+  });
   c.boundary_position = s.boundary.position;
   c.boundary_velocity = s.boundary.velocity;
   c.boundary_volume = s.boundary.volume;
   c.boundary_psi = s.boundary.psi;
   c.channel = s.channel;
-  const WakeState& ws = wakeState(s);
-  c.next_emission_time = ws.next_emission_time;
-  c.filaments = ws.filaments;
-  c.vortex_particles = ws.vortex_particles;
+  for (const ElementGroup& group : s.fields.groups()) {
+    if (!group.restore) continue;
+    StoredGroup g{group.name, {}};
+    for (NamedColumn& col : group.columns(s))
+      if (col.info.has(kInCheckpoint))
+        g.columns.push_back({std::string(col.info.name), std::move(col.values)});
+    c.groups.push_back(std::move(g));
+  }
   return c;
 }
 
@@ -305,26 +319,71 @@ Checkpoint readCheckpoint(const std::string& path) {
 }
 
 void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
-  WakeState& ws = wakeState(state);
   if (c.boundary_position.size() != state.boundary.size())
     throw CheckpointError("the checkpoint has " + std::to_string(c.boundary_position.size()) +
                           " boundary particles, its scene builds " +
                           std::to_string(state.boundary.size()));
   if (c.channel.has_value() != state.channel.has_value())
     throw CheckpointError("the checkpoint and its scene disagree on the open channel");
-  state.step = c.step;
-  state.time = c.time;
-  state.dt = c.dt;
-  state.stats = c.stats;
-  state.fluid = c.fluid;
-  state.boundary.position = c.boundary_position;
-  state.boundary.velocity = c.boundary_velocity;
-  state.boundary.volume = c.boundary_volume;
-  state.boundary.psi = c.boundary_psi;
-  state.channel = c.channel;
-  ws.next_emission_time = c.next_emission_time;
-  ws.filaments = c.filaments;
-  ws.vortex_particles = c.vortex_particles;
+  // The liquid fields and the group names are checked first; an element group checks its own
+  // columns as it restores them.
+  std::size_t declared = 0;
+  FluidParticles::forEachColumn(state.fluid, [&](const FieldInfo& info, const auto& column) {
+    using T = typename std::remove_cvref_t<decltype(column)>::value_type;
+    if (!info.has(kInCheckpoint)) return;
+    ++declared;
+    try {
+      c.liquidColumn<T>(info.name);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError("the checkpoint does not fit variant " + c.variant +
+                            ": liquid field '" + std::string(info.name) + "': " + e.what());
+    }
+  });
+  if (declared != c.liquid.size())
+    throw CheckpointError("the checkpoint holds " + std::to_string(c.liquid.size()) +
+                          " liquid fields, variant " + c.variant + " declares " +
+                          std::to_string(declared));
+  std::size_t groups = 0;
+  for (const ElementGroup& group : state.fields.groups())
+    if (group.restore) {
+      ++groups;
+      if (!c.group(group.name))
+        throw CheckpointError("the checkpoint has no element group '" + group.name + "'");
+    }
+  if (groups != c.groups.size())
+    throw CheckpointError("the checkpoint holds " + std::to_string(c.groups.size()) +
+                          " element groups, variant " + c.variant + " declares " +
+                          std::to_string(groups));
+
+  // Restored into a copy, so that a group whose columns do not fit leaves `state` as it was.
+  SimulationState next = state;
+  next.step = c.step;
+  next.time = c.time;
+  next.dt = c.dt;
+  next.stats = c.stats;
+  const std::size_t n = c.liquid.empty() ? 0 : rowsOf(c.liquid.front().values);
+  FluidParticles::forEachColumn(next.fluid, [&](const FieldInfo& info, auto& column) {
+    using T = typename std::remove_cvref_t<decltype(column)>::value_type;
+    if (info.has(kInCheckpoint)) {
+      column = c.liquidColumn<T>(info.name);
+    } else {
+      column.assign(n, T{});  // a field the checkpoint need not hold starts from zero
+    }
+  });
+  next.boundary.position = c.boundary_position;
+  next.boundary.velocity = c.boundary_velocity;
+  next.boundary.volume = c.boundary_volume;
+  next.boundary.psi = c.boundary_psi;
+  next.channel = c.channel;
+  for (const ElementGroup& group : state.fields.groups()) {
+    if (!group.restore) continue;
+    try {
+      group.restore(next, c.group(group.name)->columns);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError("damaged checkpoint: element group '" + group.name + "': " + e.what());
+    }
+  }
+  state = std::move(next);
   // The boundary grid was built for the initial positions: rebuild it before the first step.
   state.boundary_moved = true;
 }

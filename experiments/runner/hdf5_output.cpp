@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 #include "core/simulation_state.h"
 #include "runner/simulation.h"
@@ -68,27 +71,47 @@ void writeArrayAttribute(H5::H5Object& where, const std::string& name,
   a.write(H5::PredType::NATIVE_DOUBLE, values.data());
 }
 
-// Group "filaments": nodes (M, 3) m, segment_enabled (M,), and per filament first, count,
-// circulation (m^2/s), core_radius (m).
-void writeFilaments(H5::Group& frame, const FilamentSet& set) {
-  H5::Group g = frame.createGroup("filaments");
-  const std::vector<Vec3> nodes(set.nodes().begin(), set.nodes().end());
-  writeVec3Dataset(g, "nodes", nodes);
-  const std::vector<std::uint8_t> enabled(set.segmentEnabled().begin(), set.segmentEnabled().end());
-  writeVectorDataset(g, "segment_enabled", enabled, H5::PredType::NATIVE_UINT8);
-  const FilamentColumns c = filamentColumns(set);
-  writeVectorDataset(g, "first", c.first, H5::PredType::NATIVE_UINT64);
-  writeVectorDataset(g, "count", c.count, H5::PredType::NATIVE_UINT64);
-  writeVectorDataset(g, "circulation", c.circulation, H5::PredType::NATIVE_DOUBLE);
-  writeVectorDataset(g, "core_radius", c.core_radius, H5::PredType::NATIVE_DOUBLE);
+template <class T>
+const H5::PredType& typeOf() {
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Vec3>) {
+    return H5::PredType::NATIVE_DOUBLE;
+  } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+    return H5::PredType::NATIVE_UINT8;
+  } else if constexpr (std::is_same_v<T, std::uint32_t>) {
+    return H5::PredType::NATIVE_UINT32;
+  } else {
+    static_assert(std::is_same_v<T, std::uint64_t>);
+    return H5::PredType::NATIVE_UINT64;
+  }
 }
 
-// Group "vortex_particles": positions (P, 3) m, vorticity (P, 3) 1/s, volume (P,) m^3.
-void writeVortexParticles(H5::Group& frame, const VortexParticles& vp) {
-  H5::Group g = frame.createGroup("vortex_particles");
-  writeVec3Dataset(g, "positions", vp.position);
-  writeVec3Dataset(g, "vorticity", vp.omega);
-  writeVectorDataset(g, "volume", vp.volume, H5::PredType::NATIVE_DOUBLE);
+// One declared field as a dataset, (rows,) or (rows, 3) for Vec3, with its unit and meaning as
+// attributes.
+template <class T>
+void writeField(H5::Group& g, const FieldInfo& info, const std::vector<T>& values) {
+  const std::string name(info.name);
+  if constexpr (std::is_same_v<T, Vec3>) {
+    writeVec3Dataset(g, name, values);
+  } else {
+    writeVectorDataset(g, name, values, typeOf<T>());
+  }
+  H5::DataSet d = g.openDataSet(name);
+  writeStringAttribute(d, "unit", std::string(info.unit));
+  writeStringAttribute(d, "meaning", std::string(info.meaning));
+}
+
+// The liquid's per-frame fields that ParaView shows: every floating-point one but the positions
+// (the grid's geometry).
+std::vector<XdmfAttribute> xdmfAttributesOf(const FluidParticles& fluid) {
+  std::vector<XdmfAttribute> out;
+  FluidParticles::forEachColumn(fluid, [&](const FieldInfo& info, const auto& column) {
+    using T = typename std::remove_cvref_t<decltype(column)>::value_type;
+    constexpr bool floating = std::is_same_v<T, double> || std::is_same_v<T, Vec3>;
+    if (floating && info.has(kPerFrame) && info.name != liquid_field::kPosition.name)
+      out.push_back(
+          {std::string(info.shownName()), std::string(info.name), std::is_same_v<T, Vec3>});
+  });
+  return out;
 }
 
 // A 1-D (or rows x cols) dataset that grows by rows.
@@ -130,57 +153,56 @@ class AppendableTable {
   H5::DataSet dataset_;
 };
 
-const std::vector<std::string>& stepColumns() {
-  static const std::vector<std::string> columns = {"step",
-                                                   "time",
-                                                   "dt",
-                                                   "sph_solver_ms",
-                                                   "collision_detection_ms",
-                                                   "turbulent_wake_synthesis_ms",
-                                                   "surface_tension_ms",
-                                                   "total_ms",
-                                                   "output_ms",
-                                                   "liquid_count",
-                                                   "max_speed",
-                                                   "max_density_ratio",
-                                                   "dt_cfl",
-                                                   "dt_force",
-                                                   "separation_points",
-                                                   "elements_emitted",
-                                                   "filaments_alive",
-                                                   "filament_nodes",
-                                                   "vortex_particles",
-                                                   "liquid_in_region",
-                                                   "surface_particles",
-                                                   "total_circulation",
-                                                   "max_induced_speed"};
-  return columns;
+// One row of the step table as (column, value): the runner's columns (the Table 1 columns named
+// after core/timing_column.h), then the variant's counters (`counters`: their names, in
+// declaration order; values past r.counters are 0). A default record gives the column names.
+std::vector<std::pair<std::string, double>> stepRow(const StepRecord& r,
+                                                    const std::vector<std::string>& counters) {
+  std::vector<std::pair<std::string, double>> row = {
+      {"step", static_cast<double>(r.step)}, {"time", r.time}, {"dt", r.dt}};
+  for (std::size_t k = 0; k < kTimingColumnCount; ++k)
+    row.emplace_back(std::string(kTimingColumnNames[k]) + "_ms", r.column_ms[k]);
+  row.insert(row.end(), {{"total_ms", r.total_ms},
+                         {"output_ms", r.output_ms},
+                         {"liquid_count", static_cast<double>(r.liquid_count)},
+                         {"max_speed", r.max_speed},
+                         {"max_density_ratio", r.max_density_ratio},
+                         {"dt_cfl", r.dt_cfl},
+                         {"dt_force", r.dt_force}});
+  for (std::size_t k = 0; k < counters.size(); ++k)
+    row.emplace_back(counters[k], k < r.counters.size() ? r.counters[k] : 0.0);
+  return row;
 }
 
-std::vector<double> rowValues(const StepRecord& r) {
-  return {static_cast<double>(r.step),
-          r.time,
-          r.dt,
-          r.column_ms[0],
-          r.column_ms[1],
-          r.column_ms[2],
-          r.column_ms[3],
-          r.total_ms,
-          r.output_ms,
-          static_cast<double>(r.liquid_count),
-          r.max_speed,
-          r.max_density_ratio,
-          r.dt_cfl,
-          r.dt_force,
-          static_cast<double>(r.wake.separation_points),
-          static_cast<double>(r.wake.elements_emitted),
-          static_cast<double>(r.wake.filaments_alive),
-          static_cast<double>(r.wake.filament_nodes),
-          static_cast<double>(r.wake.vortex_particles),
-          static_cast<double>(r.wake.liquid_in_region),
-          static_cast<double>(r.surface_particles),
-          r.wake.total_circulation,
-          r.wake.max_induced_speed};
+// Two declarations that would write the same dataset (a stage's field named like an SPH field, a
+// counter like a runner column) would fail mid-run: refuse them before the first frame.
+void checkUniqueNames(const SimulationState& state, const std::vector<std::string>& step_columns) {
+  auto unique = [](std::vector<std::string> names, const char* where) {
+    std::sort(names.begin(), names.end());
+    const auto twice = std::adjacent_find(names.begin(), names.end());
+    if (twice != names.end())
+      throw std::logic_error(std::string("two declarations write ") + where + " '" + *twice + "'");
+  };
+  std::vector<std::string> frame = {"boundary_positions", "boundary_velocities"};
+  FluidParticles::forEachColumn(state.fluid, [&](const FieldInfo& info, const auto&) {
+    if (info.has(kPerFrame)) frame.emplace_back(info.name);
+  });
+  for (const ElementGroup& g : state.fields.groups()) {
+    if (!g.name.empty()) {
+      frame.push_back(g.name);
+      continue;
+    }
+    for (const NamedColumn& c : g.columns(state))
+      if (c.info.has(kPerFrame)) frame.emplace_back(c.info.name);
+  }
+  unique(frame, "the frame dataset");
+  unique(step_columns, "the step column");
+}
+
+std::vector<std::string> counterNames(const SimulationState& state) {
+  std::vector<std::string> names;
+  for (const StepCounter& c : state.fields.counters()) names.emplace_back(c.info.name);
+  return names;
 }
 
 std::string xdmfPathFor(const std::string& h5_path) {
@@ -197,6 +219,7 @@ struct Hdf5Output::Impl {
   H5::H5File file;
   H5::Group frames, steps;
   std::vector<AppendableTable> columns;
+  std::vector<std::string> counters;  // the variant's step counters, in declaration order
   std::unique_ptr<AppendableTable> stage_table;
   std::size_t stage_count = 0;
   std::vector<std::vector<double>> pending_columns;
@@ -204,18 +227,18 @@ struct Hdf5Output::Impl {
   XdmfWriter xdmf;
   int frame_count = 0;
 
-  Impl(const std::string& p, std::size_t boundary_count, bool moving_boundary, OutputMode mode)
+  Impl(const std::string& p, const SimulationState& state, bool moving_boundary, OutputMode mode)
       : path(p),
         file(p, mode == OutputMode::kAppend ? H5F_ACC_RDWR : H5F_ACC_TRUNC),
-        xdmf(xdmfPathFor(p), p, boundary_count, moving_boundary) {}
+        xdmf(xdmfPathFor(p), p, state.boundary.size(), moving_boundary,
+             xdmfAttributesOf(state.fluid)) {}
 };
 
 Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
                        const std::string& command_line, OutputMode mode) {
   H5::Exception::dontPrint();
   try {
-    impl_ =
-        std::make_unique<Impl>(path, sim.state().boundary.size(), sim.hasMovingBoundary(), mode);
+    impl_ = std::make_unique<Impl>(path, sim.state(), sim.hasMovingBoundary(), mode);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(std::string("cannot ") +
                              (mode == OutputMode::kAppend ? "reopen" : "create") +
@@ -257,6 +280,10 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
   writeStringAttribute(root, "status", "running");
   writeStringAttribute(root, "message", "");
 
+  std::vector<std::string> step_columns;
+  for (const auto& c : stepRow(StepRecord{}, counterNames(state))) step_columns.push_back(c.first);
+  checkUniqueNames(state, step_columns);
+
   H5::Group params = f.createGroup("/parameters");
   writeStringAttribute(params, "scene_json", sim.scene().resolved.dump(2));
 
@@ -277,8 +304,10 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
 
   impl_->frames = f.createGroup("/frames");
   impl_->steps = f.createGroup("/steps");
-  for (const std::string& c : stepColumns()) impl_->columns.emplace_back(impl_->steps, c, 1);
-  impl_->pending_columns.resize(stepColumns().size());
+  impl_->counters = counterNames(state);
+  const auto columns = stepRow(StepRecord{}, impl_->counters);
+  for (const auto& c : columns) impl_->columns.emplace_back(impl_->steps, c.first, 1);
+  impl_->pending_columns.resize(columns.size());
   impl_->stage_count = names.size();
   impl_->stage_table = std::make_unique<AppendableTable>(impl_->steps, "stage_ms", names.size());
   writeStringListAttribute(impl_->steps, "stage_names", names);
@@ -327,6 +356,15 @@ void Hdf5Output::reopen(const Simulation& sim, const std::string& command_line) 
       throw std::runtime_error("has " + std::to_string(stage_dims[1]) + " pipeline stages, " +
                                sim.variant() + " has " + std::to_string(stage_count));
 
+    impl_->counters = counterNames(state);
+    const auto columns = stepRow(StepRecord{}, impl_->counters);
+    for (const auto& c : columns)
+      if (H5Lexists(impl_->steps.getId(), c.first.c_str(), H5P_DEFAULT) <= 0)
+        throw std::runtime_error("has no step column " + c.first + ": give --out a new file");
+    if (impl_->steps.getNumObjs() != columns.size() + 1)  // + stage_ms
+      throw std::runtime_error("has step columns that " + sim.variant() +
+                               " does not write: give --out a new file");
+
     // Frames are numbered in step order: keep the prefix up to the current step.
     impl_->frames = f.openGroup("/frames");
     const hsize_t stored = impl_->frames.getNumObjs();
@@ -351,9 +389,9 @@ void Hdf5Output::reopen(const Simulation& sim, const std::string& command_line) 
 
     for (const std::string& name : drop) impl_->frames.unlink(name);
     impl_->xdmf.write();
-    for (const std::string& c : stepColumns())
-      impl_->columns.emplace_back(impl_->steps.openDataSet(c), 1, keep);
-    impl_->pending_columns.resize(stepColumns().size());
+    for (const auto& c : columns)
+      impl_->columns.emplace_back(impl_->steps.openDataSet(c.first), 1, keep);
+    impl_->pending_columns.resize(columns.size());
     impl_->stage_count = stage_count;
     impl_->stage_table = std::make_unique<AppendableTable>(stage_ms, stage_count, keep);
 
@@ -390,21 +428,18 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
   std::vector<std::uint32_t> order(fl.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return fl.id[a] < fl.id[b]; });
-  auto gather = [&](const auto& field) {
-    std::remove_cvref_t<decltype(field)> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
-    return out;
-  };
   char name[32];
   std::snprintf(name, sizeof name, "%06d", impl_->frame_count);
   H5::Group g = impl_->frames.createGroup(name);
   writeScalarAttribute(g, "time", H5::PredType::NATIVE_DOUBLE, state.time);
   writeScalarAttribute(g, "step", H5::PredType::NATIVE_INT64, state.step);
-  writeVectorDataset(g, "id", gather(fl.id), H5::PredType::NATIVE_UINT32);
-  writeVec3Dataset(g, "positions", gather(fl.position));
-  writeVec3Dataset(g, "velocities", gather(fl.velocity));
-  writeVectorDataset(g, "density", gather(fl.density), H5::PredType::NATIVE_DOUBLE);
-  writeVectorDataset(g, "pressure", gather(fl.pressure), H5::PredType::NATIVE_DOUBLE);
+  // Every declared per-frame field of the liquid, rows sorted by particle id.
+  FluidParticles::forEachColumn(fl, [&](const FieldInfo& info, const auto& column) {
+    if (!info.has(kPerFrame)) return;
+    std::remove_cvref_t<decltype(column)> sorted(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = column[order[k]];
+    writeField(g, info, sorted);
+  });
   writeScalarAttribute(g, "liquid_inside_obstacles", H5::PredType::NATIVE_UINT64,
                        static_cast<std::uint64_t>(sim.liquidInsideObstacles()));
   if (sim.hasMovingBoundary()) {
@@ -418,20 +453,21 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
     writeArrayAttribute(g, "wake_region_min", {region.min.x, region.min.y, region.min.z});
     writeArrayAttribute(g, "wake_region_max", {region.max.x, region.max.y, region.max.z});
   }
-  if (sim.pipeline().has("filament advection") || sim.pipeline().has("vortex particle advection"))
-    writeVectorDataset(g, "separation_points", ws.separation_points, H5::PredType::NATIVE_UINT32);
-  if (sim.pipeline().has("filament advection")) writeFilaments(g, ws.filaments);
-  if (sim.pipeline().has("micro-rotation update"))
-    writeVec3Dataset(g, "micro_rotation", gather(fl.micro_rotation));
-  if (sim.pipeline().has("vortex particle advection")) writeVortexParticles(g, ws.vortex_particles);
+  // The variant's element groups, as it declared them.
+  for (const ElementGroup& group : state.fields.groups()) {
+    H5::Group target = group.name.empty() ? g : g.createGroup(group.name);
+    for (const NamedColumn& c : group.columns(state))
+      if (c.info.has(kPerFrame))
+        std::visit([&](const auto& values) { writeField(target, c.info, values); }, c.values);
+  }
   impl_->xdmf.addFrame(name, state.time, fl.size());
   ++impl_->frame_count;
   flush();
 }
 
 void Hdf5Output::appendStep(const StepRecord& r) {
-  const std::vector<double> values = rowValues(r);
-  for (std::size_t c = 0; c < values.size(); ++c) impl_->pending_columns[c].push_back(values[c]);
+  const auto row = stepRow(r, impl_->counters);
+  for (std::size_t c = 0; c < row.size(); ++c) impl_->pending_columns[c].push_back(row[c].second);
   std::vector<double> stages = r.stage_ms;
   stages.resize(impl_->stage_count, 0.0);
   impl_->pending_stages.insert(impl_->pending_stages.end(), stages.begin(), stages.end());

@@ -8,27 +8,32 @@
 //   /pipeline              attrs stage_names, stage_columns (K strings each)
 //   /boundary/positions    (B, 3) m        /boundary/normals (B, 3)   /boundary/volume (B,) m^3
 //   /boundary/body         (B,) int        written once (static boundaries)
-//   /frames/NNNNNN/        attrs time (s), step, liquid_inside_obstacles; datasets id (N,),
-//                          positions (N, 3) m, velocities (N, 3) m/s, density (N,) kg/m^3,
-//                          pressure (N,) Pa, rows sorted by particle id; with moving
+//   /frames/NNNNNN/        attrs time (s), step, liquid_inside_obstacles; the liquid's declared
+//                          per-frame fields, rows sorted by particle id: id (N,), positions
+//                          (N, 3) m, velocities (N, 3) m/s, density (N,) kg/m^3, pressure (N,)
+//                          Pa, and the fields the variant's stages declare (micropolar:
+//                          micro_rotation (N, 3) rad/s; core/particle_fields.h); with moving
 //                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3);
 //                          with obstacles attrs wake_region_min, wake_region_max (3,) m: Cv, the
-//                          same box for every variant; wake variants: separation_points (P,)
-//                          uint32, the boundary rows with Re_i > Re0 in the frame's step;
-//                          filament variants: group filaments with
-//                          nodes (M, 3) m, segment_enabled (M,) uint8, first (F,), count (F,),
-//                          circulation (F,) m^2/s, core_radius (F,) m (filament f owns nodes
-//                          [first, first + count), a closed polygon); vortex_particle: group
-//                          vortex_particles with positions (P, 3) m, vorticity (P, 3) 1/s,
-//                          volume (P,) m^3
+//                          same box for every variant; then the element groups the variant
+//                          declares (core/field_table.h; wake/wake_outputs.h): wake variants
+//                          separation_points (P,) uint32 in the frame group, the boundary rows
+//                          with Re_i > Re0 in the frame's step; filament variants group
+//                          filaments with nodes (M, 3) m, segment_enabled (M,) uint8, first
+//                          (F,), count (F,), circulation (F,) m^2/s, core_radius (F,) m
+//                          (filament f owns nodes [first, first + count), a closed polygon);
+//                          vortex_particle group vortex_particles with positions (P, 3) m,
+//                          vorticity (P, 3) 1/s, volume (P,) m^3. Every declared dataset has
+//                          attrs unit and meaning.
 //   /steps/<column>        (S,) one row per step: step, time, dt, sph_solver_ms,
 //                          collision_detection_ms, turbulent_wake_synthesis_ms,
 //                          surface_tension_ms, total_ms, output_ms, liquid_count, max_speed,
-//                          max_density_ratio, dt_cfl, dt_force, and the wake diagnostics
-//                          separation_points, elements_emitted, filaments_alive,
-//                          filament_nodes, vortex_particles, liquid_in_region (in Cv),
-//                          surface_particles, total_circulation (m^2/s), max_induced_speed
-//                          (m/s), 0 for variants without the stage; /steps/stage_ms (S, K)
+//                          max_density_ratio, dt_cfl, dt_force, then the variant's declared
+//                          counters: wake variants separation_points, elements_emitted,
+//                          liquid_in_region (in Cv), max_induced_speed (m/s), and
+//                          filaments_alive, filament_nodes, total_circulation (m^2/s) or
+//                          vortex_particles; with surface tension surface_particles;
+//                          /steps/stage_ms (S, K)
 // Every frame is followed by a flush of the file, so a run that dies keeps the frames and step
 // rows written before it.
 //

@@ -7,8 +7,6 @@
 #include "runner/checkpoint.h"
 #include "runner/progress_line.h"
 #include "sph/time_step_control.h"
-#include "surface/surface_tension_field.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
@@ -28,9 +26,7 @@ StepRecord recordOf(const Simulation& sim) {
   r.max_density_ratio = s.stats.max_density_ratio;
   r.dt_cfl = s.stats.dt_cfl;
   r.dt_force = s.stats.dt_force;
-  r.wake = wakeState(s).diagnostics;
-  if (const auto* st = s.components.find<SurfaceTensionDiagnostics>())
-    r.surface_particles = st->surface_particles;
+  for (const StepCounter& c : s.fields.counters()) r.counters.push_back(c.value(s));
   return r;
 }
 

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/timing_column.h"
-#include "wake/wake_parameters.h"
 
 namespace wake {
 
@@ -19,12 +18,13 @@ struct StepRecord {
   double output_ms = 0.0;        // ms spent writing output after this step (0 when no frame)
   std::vector<double> stage_ms;  // per pipeline stage
   std::uint64_t liquid_count = 0;
-  double max_speed = 0.0;               // m/s
-  double max_density_ratio = 0.0;       // max rho / rho0
-  double dt_cfl = 0.0;                  // s
-  double dt_force = 0.0;                // s
-  WakeDiagnostics wake;                 // what the wake stages did (0 without)
-  std::uint64_t surface_particles = 0;  // liquid in the surface set B (surface tension stage)
+  double max_speed = 0.0;          // m/s
+  double max_density_ratio = 0.0;  // max rho / rho0
+  double dt_cfl = 0.0;             // s
+  double dt_force = 0.0;           // s
+  // The variant's declared step counters (SimulationState::fields, core/field_table.h), in
+  // declaration order.
+  std::vector<double> counters;
 };
 
 }  // namespace wake

@@ -33,10 +33,11 @@ void polyvertexGrid(std::ostream& out, const std::string& name, const std::strin
 }  // namespace
 
 XdmfWriter::XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count,
-                       bool moving_boundary)
+                       bool moving_boundary, std::vector<XdmfAttribute> liquid_attributes)
     : xmf_path_(std::move(xmf_path)),
       boundary_count_(boundary_count),
-      moving_boundary_(moving_boundary) {
+      moving_boundary_(moving_boundary),
+      liquid_attributes_(std::move(liquid_attributes)) {
   const auto slash = h5_path.rfind('/');
   h5_name_ = slash == std::string::npos ? h5_path : h5_path.substr(slash + 1);
 }
@@ -59,9 +60,8 @@ void XdmfWriter::write() const {
       const std::string base = "/frames/" + f.group + "/";
       polyvertexGrid(out, "liquid_" + f.group, h5_name_, base + "positions", f.count);
       out << "      <Time Value=\"" << f.time << "\"/>\n";
-      attribute(out, "velocity", true, h5_name_, base + "velocities", f.count);
-      attribute(out, "density", false, h5_name_, base + "density", f.count);
-      attribute(out, "pressure", false, h5_name_, base + "pressure", f.count);
+      for (const XdmfAttribute& a : liquid_attributes_)
+        attribute(out, a.name, a.vector, h5_name_, base + a.dataset, f.count);
       out << "    </Grid>\n";
     }
     out << "  </Grid>\n";

@@ -9,13 +9,22 @@
 
 namespace wake {
 
+// A per-particle field of every liquid frame that ParaView shows: its name there and the
+// frame's dataset (float64, (N,) or (N, 3)).
+struct XdmfAttribute {
+  std::string name;
+  std::string dataset;
+  bool vector = false;
+};
+
 class XdmfWriter {
  public:
   // xmf_path: the sidecar to write; h5_path: the HDF5 file it refers to (by file name, so the
-  // two can be moved together).
+  // two can be moved together). liquid_attributes: the frames' fields besides the positions,
+  // from the liquid's declarations (the HDF5 writer lists them).
   // moving_boundary: boundary positions are per frame (a second temporal collection).
   XdmfWriter(std::string xmf_path, const std::string& h5_path, std::size_t boundary_count,
-             bool moving_boundary);
+             bool moving_boundary, std::vector<XdmfAttribute> liquid_attributes);
 
   // rewrite = false defers writing the sidecar to the next addFrame (used when a resumed run
   // re-lists the frames already in its file).
@@ -35,6 +44,7 @@ class XdmfWriter {
   std::string h5_name_;
   std::size_t boundary_count_;
   bool moving_boundary_;
+  std::vector<XdmfAttribute> liquid_attributes_;
   std::vector<Frame> frames_;
 };
 

@@ -3,6 +3,8 @@ add_library(wake_core STATIC
   morton.cpp
   pipeline.cpp
   fluid_particles.cpp
+  particle_fields.cpp
+  field_table.cpp
   smoothing_kernel.cpp
   fault_check.cpp
   prescribed_path.cpp

@@ -13,6 +13,7 @@
 #include "core/boundary_particles.h"
 #include "core/channel_flow.h"
 #include "core/fault_check.h"
+#include "core/field_table.h"
 #include "core/fluid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
@@ -89,6 +90,9 @@ struct SimulationState {
   // What the stages above the SPH keep here without the core knowing their types: the wake's
   // elements and parameters (wake/wake_state.h), the surface tension stage's counters.
   StateComponents components;
+  // What the variant writes besides the liquid's fields: its per-step counters and per-frame
+  // element groups, declared by its pipeline factory (core/field_table.h).
+  FieldTable fields;
 
   int resort_interval = 20;  // re-order particle arrays by Z-order every this many steps
   double time = 0.0;         // s

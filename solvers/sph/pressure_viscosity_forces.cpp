@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/float_mirror.h"
+#include "core/induced_velocity.h"
 #include "core/simulation_state.h"
 
 namespace wake {
@@ -136,18 +137,17 @@ void computePressureViscosityForces(SimulationState& state) {
   // The viscosity acts on the SPH part of the velocity, v - u' (issue 17, item 1): u' is the wake
   // synthesis' model of flow below the resolution (Eq. 9), re-imposed every step; damping it
   // with the resolved flow's viscosity would leave -(damping of u') in v for good, a field that
-  // grows against u'. Without a wake stage u' is 0 and the velocity is read as it is;
+  // grows against u'. Without a wake stage there is no u' field and the velocity is read as it is;
   // fluid.viscosity_on_induced restores the whole velocity.
+  const std::vector<Vec3>* induced = prm.viscosity_on_induced ? nullptr : f.find(kInducedVelocity);
   bool any_induced = false;
-  for (std::size_t i = 0;
-       !prm.viscosity_on_induced && i < f.induced_velocity.size() && !any_induced; ++i)
-    any_induced = f.induced_velocity[i].x != 0.0 || f.induced_velocity[i].y != 0.0 ||
-                  f.induced_velocity[i].z != 0.0;
+  for (std::size_t i = 0; induced && i < induced->size() && !any_induced; ++i)
+    any_induced = (*induced)[i].x != 0.0 || (*induced)[i].y != 0.0 || (*induced)[i].z != 0.0;
   std::vector<Vec3> sph_velocity;
   if (any_induced) {
     sph_velocity.resize(f.size());
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) sph_velocity[i] = f.velocity[i] - f.induced_velocity[i];
+    for (std::ptrdiff_t i = 0; i < n; ++i) sph_velocity[i] = f.velocity[i] - (*induced)[i];
   }
   const Vec3* velocity = any_induced ? sph_velocity.data() : f.velocity.data();
   // Everything per particle stays in double; only the pair sums follow the precision.

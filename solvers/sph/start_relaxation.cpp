@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/induced_velocity.h"
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
 #include "sph/energy_budget.h"
@@ -31,7 +32,8 @@ StartRelaxationReport relaxStart(SimulationState& state, const Pipeline& forces,
   std::vector<Vec3> initial(f.size() == 0 ? 0 : max_id + 1);
   for (std::size_t i = 0; i < f.size(); ++i) initial[f.id[i]] = f.velocity[i];
   std::fill(f.velocity.begin(), f.velocity.end(), Vec3{});
-  std::fill(f.induced_velocity.begin(), f.induced_velocity.end(), Vec3{});
+  if (std::vector<Vec3>* induced = f.attached.find(kInducedVelocity))
+    std::fill(induced->begin(), induced->end(), Vec3{});
 
   const double t0 = state.time;
   double first_potential = 0.0;

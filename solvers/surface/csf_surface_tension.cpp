@@ -98,4 +98,12 @@ Stage makeSurfaceTensionStage(const SurfaceTensionParameters& params,
       }};
 }
 
+StepCounter surfaceParticlesCounter() {
+  return {{"surface_particles", "1", "liquid in the surface set B this step"},
+          [](const SimulationState& s) {
+            const auto* d = s.components.find<SurfaceTensionDiagnostics>();
+            return d ? static_cast<double>(d->surface_particles) : 0.0;
+          }};
+}
+
 }  // namespace wake

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/field_table.h"
 #include "core/pipeline.h"
 #include "surface/surface_tension_field.h"
 #include "surface/surface_tension_parameters.h"
@@ -31,5 +32,9 @@ void applySurfaceTension(SimulationState& state, double sigma, double delta_scal
 // caller may hold on to for diagnostics.
 Stage makeSurfaceTensionStage(const SurfaceTensionParameters& params,
                               std::shared_ptr<SurfaceTensionField> field = nullptr);
+
+// The stage's step counter `surface_particles` (liquid in B), read from the state's
+// SurfaceTensionDiagnostics; a pipeline with the stage declares it (core/field_table.h).
+StepCounter surfaceParticlesCounter();
 
 }  // namespace wake

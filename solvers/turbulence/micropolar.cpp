@@ -44,8 +44,10 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
   const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
-  if (f.micro_rotation.size() != f.size())
+  const std::vector<Vec3>* found = f.find(kMicroRotation);
+  if (!found || found->size() != f.size())
     throw std::invalid_argument("computeMicropolarCurls: one micro-rotation per liquid particle");
+  const std::span<const Vec3> omega(*found);
   field.velocity_curl.assign(f.size(), Vec3{});
   field.rotation_curl.assign(f.size(), Vec3{});
   field.corrected.assign(f.size(), 0);
@@ -56,7 +58,7 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
   double max_diagonal = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : max_diagonal)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Vec3 xi = f.position[i], vi = f.velocity[i], wi = f.micro_rotation[i];
+    const Vec3 xi = f.position[i], vi = f.velocity[i], wi = omega[i];
     const double rho_i = f.density[i];
     Mat3 L = Mat3::Zero(), Av = Mat3::Zero(), Aw = Mat3::Zero();
     Vec3 lap{};
@@ -67,7 +69,7 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
       const double r2 = squaredNorm(xji);
       if (j == static_cast<std::uint32_t>(i) || !(r2 < h * h)) continue;
       ++within;
-      const Vec3 dw = f.micro_rotation[j] - wi;
+      const Vec3 dw = omega[j] - wi;
       const double dwdr_over_r = W.derivativeOverR(std::sqrt(r2));
       const double weight = brookshawWeight(dwdr_over_r, h, r2, f.mass[j], rho_i, f.density[j]);
       lap -= dw * weight;
@@ -133,16 +135,16 @@ void advanceMicroRotation(SimulationState& state, const MicropolarParameters& pa
   // The first sub-step uses the Laplacian that computeMicropolarCurls evaluated with the curls
   // (one neighbour pass per step when no sub-steps are needed); later ones re-evaluate it.
   std::vector<Vec3>& lap = field.rotation_laplacian;
+  std::vector<Vec3>& omega = f.field(kMicroRotation);
   const int substeps = std::max(
       1, static_cast<int>(std::ceil(dt * params.spin_viscosity * field.max_diagonal / 0.5)));
   for (int k = 0; k < substeps; ++k) {
-    if (k > 0) microRotationLaplacian(state, f.micro_rotation, lap);
+    if (k > 0) microRotationLaplacian(state, omega, lap);
     const double ds = dt / substeps;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i)
-      f.micro_rotation[i] =
-          (f.micro_rotation[i] +
-           (field.velocity_curl[i] * rate + lap[i] * params.spin_viscosity) * ds) /
+      omega[i] =
+          (omega[i] + (field.velocity_curl[i] * rate + lap[i] * params.spin_viscosity) * ds) /
           (1.0 + 2.0 * ds * rate);
   }
   field.diffusion_substeps = substeps;

@@ -1,7 +1,7 @@
 // The micropolar model for turbulent SPH liquids (Bender, Koschier, Kugelstadt & Weiler 2017,
 // "A micropolar material model for turbulent SPH fluids", SCA, Eqs. 9-10 of its inviscid,
 // non-dissipative form; TVCG 2019 extends it with foam). Each liquid particle carries a
-// micro-rotation omega (rad/s, FluidParticles::micro_rotation) besides its velocity v:
+// micro-rotation omega (rad/s, the liquid field kMicroRotation below) besides its velocity v:
 //   dv/dt     += nu_t curl(omega),                                        (linear)
 //   domega/dt  = (nu_t / Theta) (curl(v) - 2 omega) + nu_omega lap(omega) (angular)
 // omega relaxes towards half the vorticity at the rate 2 nu_t / Theta and keeps rotation that the
@@ -32,11 +32,18 @@
 #include <utility>
 #include <vector>
 
+#include "core/particle_fields.h"
 #include "core/pipeline.h"
 #include "core/vec3.h"
 #include "turbulence/micropolar_parameters.h"
 
 namespace wake {
+
+// omega per liquid particle: written into every frame (`micro_rotation`, rad/s) and checkpointed.
+// The variant's pipeline declares it (state.fluid.declare) so that frame 0 already has it.
+inline constexpr ParticleField<Vec3> kMicroRotation{
+    {"micro_rotation", "rad/s", "micro-rotation omega of the micropolar model (Bender et al. 2017)",
+     kPerFrame | kInCheckpoint}};
 struct SimulationState;
 
 // Per-particle values of the last evaluation, one entry per liquid particle.
@@ -60,8 +67,9 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
 double microRotationLaplacian(const SimulationState& state, std::span<const Vec3> omega,
                               std::vector<Vec3>& out);
 
-// One time step dt (s) of the angular equation from field.velocity_curl, in place on
-// state.fluid.micro_rotation. Throws std::invalid_argument on parameters out of range.
+// One time step dt (s) of the angular equation from field.velocity_curl, in place on the
+// kMicroRotation field, which must be declared (std::logic_error otherwise). Throws
+// std::invalid_argument on parameters out of range.
 void advanceMicroRotation(SimulationState& state, const MicropolarParameters& params,
                           MicropolarField& field, double dt);
 

@@ -9,7 +9,9 @@ namespace wake {
 void appendSurfaceTensionStage(Pipeline& pipeline, SimulationState& state) {
   // A state built without the component (by hand, in tests) gets the default parameters.
   const auto& params = state.components.get<SurfaceTensionParameters>();
-  if (params.sigma > 0.0) pipeline.append(makeSurfaceTensionStage(params));
+  if (!(params.sigma > 0.0)) return;
+  pipeline.append(makeSurfaceTensionStage(params));
+  state.fields.add(surfaceParticlesCounter());
 }
 
 Pipeline makeWcsphSurfaceTensionPipeline(SimulationState& state) {

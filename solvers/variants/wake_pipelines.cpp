@@ -10,9 +10,11 @@ namespace wake {
 namespace {
 
 // Every wake variant's step: the SPH forces (and CSF if asked), the wake method's synthesis, the
-// time step, then the method's advection inside the integration stages.
+// time step, then the method's advection inside the integration stages. What it writes is
+// declared first (wake/wake_outputs.h).
 Pipeline build(SimulationState& state, bool surface_tension, WakeStages wake) {
   Pipeline p;
+  declareWakeOutputs(state, wake.elements);
   appendSphForceStages(p, state);
   if (surface_tension) appendSurfaceTensionStage(p, state);
   p.append(std::move(wake.synthesis));

@@ -106,15 +106,4 @@ std::span<const Vec3> FilamentSet::nodes(std::size_t f) const {
   return std::span<const Vec3>(nodes_).subspan(fil.first_node, fil.node_count);
 }
 
-FilamentColumns filamentColumns(const FilamentSet& set) {
-  FilamentColumns c;
-  for (const Filament& f : set.filaments()) {
-    c.first.push_back(f.first_node);
-    c.count.push_back(f.node_count);
-    c.circulation.push_back(f.circulation);
-    c.core_radius.push_back(f.core_radius);
-  }
-  return c;
-}
-
 }  // namespace wake

@@ -75,13 +75,4 @@ class FilamentSet {
   std::vector<Filament> filaments_;
 };
 
-// The per-filament fields of a set as columns, one entry per filament in order: what the output
-// file and the Python module store beside the nodes (first, count as node indices; circulation
-// m^2/s; core radius m).
-struct FilamentColumns {
-  std::vector<std::uint64_t> first, count;
-  std::vector<double> circulation, core_radius;
-};
-FilamentColumns filamentColumns(const FilamentSet& set);
-
 }  // namespace wake

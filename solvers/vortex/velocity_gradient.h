@@ -59,8 +59,8 @@ inline std::optional<Mat3> renormalisationInverse(const Mat3& l) {
 // Throws std::invalid_argument if out.size() != points.size(), the grid was built over a
 // different number of points than fluid.size(), or the grid radius is smaller than h.
 // subtract: empty, or one velocity per liquid particle (m/s) taken off fluid.velocity first; the
-// vortex particle stage passes fluid.induced_velocity so that vortex particles are not stretched
-// by their own induced field (that feedback blew the paper-size bunny up within 1.3 s).
+// vortex particle stage passes the kInducedVelocity field so that vortex particles are not
+// stretched by their own induced field (that feedback blew the paper-size bunny up within 1.3 s).
 void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
                          const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
                          std::span<Mat3> out, std::span<const Vec3> subtract = {});

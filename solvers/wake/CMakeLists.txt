@@ -14,6 +14,7 @@ add_library(wake_synthesis STATIC
   wake_step.cpp
   grid_interpolated_field.cpp
   vortex_particle_stages.cpp
+  wake_outputs.cpp
 )
 target_link_libraries(wake_synthesis PUBLIC wake_core wake_vortex OpenMP::OpenMP_CXX)
 target_compile_options(wake_synthesis PRIVATE -fno-math-errno)

@@ -141,7 +141,7 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   work.node_velocity.resize(nodes.size());
   work.wet.resize(nodes.size());
   sampleLiquidVelocity(nodes, s.fluid, s.fluid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
-                       work.scratch, s.fluid.induced_velocity);
+                       work.scratch, s.fluid.field(kInducedVelocity));
   // The shedding mode's lines move with the full velocity: a street convects by the mutual
   // induction of its rows, not with the liquid alone.
   const bool induced =
@@ -194,6 +194,7 @@ WakeStages makeFilamentWakeStages() {
   auto work = std::make_shared<FilamentWakeWork>();
   WakeStages out;
   out.separation = work->separation;
+  out.elements = WakeElements::kFilaments;
   out.synthesis = {"wake synthesis", TimingColumn::kTurbulentWakeSynthesis,
                    [work](SimulationState& s) { synthesise(s, *work); }};
   out.advection = {"filament advection", TimingColumn::kTurbulentWakeSynthesis,

@@ -7,9 +7,10 @@
 namespace wake {
 
 void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode) {
+  std::vector<Vec3>& induced = fluid.field(kInducedVelocity);
   if (mode == WakeParameters::Superposition::kReplace)
-    for (std::size_t i = 0; i < fluid.size(); ++i) fluid.velocity[i] -= fluid.induced_velocity[i];
-  std::fill(fluid.induced_velocity.begin(), fluid.induced_velocity.end(), Vec3{});
+    for (std::size_t i = 0; i < fluid.size(); ++i) fluid.velocity[i] -= induced[i];
+  std::fill(induced.begin(), induced.end(), Vec3{});
 }
 
 SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
@@ -27,11 +28,12 @@ SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& regi
   if (!field || work.points.empty()) return result;
   work.induced.assign(work.points.size(), Vec3{});
   field(work.points, work.induced);
+  std::vector<Vec3>& induced = fluid.field(kInducedVelocity);
   for (std::size_t q = 0; q < work.slots.size(); ++q) {
     const std::uint32_t i = work.slots[q];
     if (taper > 0.0) work.induced[q] = work.induced[q] * taperWeight(region, work.points[q], taper);
     fluid.velocity[i] += work.induced[q];
-    fluid.induced_velocity[i] = work.induced[q];
+    induced[i] = work.induced[q];
     result.max_induced_speed = std::max(result.max_induced_speed, norm(work.induced[q]));
   }
   return result;
@@ -40,11 +42,12 @@ SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& regi
 SuperpositionResult reapplyInducedVelocity(FluidParticles& fluid, const Domain& region,
                                            std::span<const Vec3> saved) {
   SuperpositionResult result;
+  std::vector<Vec3>& induced = fluid.field(kInducedVelocity);
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     if (!region.contains(fluid.position[i])) continue;
     ++result.liquid_in_region;
     fluid.velocity[i] += saved[i];
-    fluid.induced_velocity[i] = saved[i];
+    induced[i] = saved[i];
     result.max_induced_speed = std::max(result.max_induced_speed, norm(saved[i]));
   }
   return result;

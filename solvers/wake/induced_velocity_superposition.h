@@ -1,8 +1,9 @@
 // Eq. 9 of the paper: the liquid inside the wake region Cv gets the velocity u' induced by the
 // wake elements (filaments, Eq. 10; vortex particles) on top of its SPH velocity. METHOD.md
 // section 7: the superposition must not accumulate from step to step, so by default the part
-// added in the last step (FluidParticles::induced_velocity) is taken out before this step's is
-// added. Shared by every wake variant, so that they differ only in what induces u'.
+// added in the last step (the liquid field kInducedVelocity, core/induced_velocity.h) is taken
+// out before this step's is added. Shared by every wake variant, so that they differ only in what
+// induces u'.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/fluid_particles.h"
+#include "core/induced_velocity.h"
 #include "core/simulation_state.h"
 #include "core/vec3.h"
 #include "wake/wake_parameters.h"
@@ -32,7 +34,8 @@ struct SuperpositionResult {
 
 // Step 1 of Eq. 9 each step, before separation detection: kReplace takes the last step's u'_i
 // out of v_i (so Eq. 4 and the shed circulation see the SPH velocity alone, not their own
-// feedback); kAccumulate leaves v_i alone. Both zero fluid.induced_velocity.
+// feedback); kAccumulate leaves v_i alone. Both zero the kInducedVelocity field, which must be
+// declared (std::logic_error otherwise; declareWakeOutputs declares it).
 void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode);
 
 // Step 2: v_i += u'_i for the liquid inside `region`, u'_i = taperWeight(region, x_i, taper)

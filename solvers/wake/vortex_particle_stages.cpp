@@ -151,9 +151,9 @@ void advect(SimulationState& s, VortexParticleWork& work) {
   work.wet.resize(n);
   work.gradient.resize(n);
   sampleLiquidVelocity(vp.position, s.fluid, s.fluid_grid, s.kernel, s.dt, work.velocity, work.wet,
-                       work.scratch, s.fluid.induced_velocity);
+                       work.scratch, s.fluid.field(kInducedVelocity));
   sphVelocityGradient(vp.position, s.fluid, s.fluid_grid, s.kernel, work.gradient,
-                      s.fluid.induced_velocity);
+                      s.fluid.field(kInducedVelocity));
   // The steepest strain the liquid resolves: velocities differ by at most about 2 x 2 |v0| across
   // one kernel support h (the channel's liquid reaches about 2 |v0| beside the body).
   const double max_rate = 4.0 * norm(ws.parameters.flow_velocity) / s.kernel.supportRadius();
@@ -203,6 +203,7 @@ WakeStages makeVortexParticleStages() {
   auto work = std::make_shared<VortexParticleWork>();
   WakeStages out;
   out.separation = work->separation;
+  out.elements = WakeElements::kVortexParticles;
   out.synthesis = {"vortex particle synthesis", TimingColumn::kTurbulentWakeSynthesis,
                    [work](SimulationState& s) { synthesise(s, *work); }};
   out.advection = {"vortex particle advection", TimingColumn::kTurbulentWakeSynthesis,

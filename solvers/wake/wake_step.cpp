@@ -11,7 +11,7 @@ namespace wake {
 bool beginWakeStep(SimulationState& s, SeparationResult& separation, std::vector<Vec3>& saved) {
   WakeState& ws = wakeState(s);
   const WakeParameters& w = ws.parameters;
-  if (w.evaluation_interval > 1) saved = s.fluid.induced_velocity;
+  if (w.evaluation_interval > 1) saved = s.fluid.field(kInducedVelocity);
   removeInducedVelocity(s.fluid, w.superposition);
   ws.region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
   // The wake stages run after "boundary neighbourhoods" and before integration.

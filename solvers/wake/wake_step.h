@@ -12,6 +12,7 @@
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
 #include "vortex/separation_detection.h"
+#include "wake/wake_outputs.h"
 
 namespace wake {
 
@@ -19,16 +20,18 @@ namespace wake {
 // vortex_particle_stages.h) gives a pipeline, both in Table 1's "turbulent wake synthesis"
 // column: `synthesis` runs after the SPH forces (beginWakeStep, emission, u' on the liquid in
 // Cv), `advection` after the time step is chosen (the elements move, leave Cv or the liquid, are
-// budgeted). `separation` is the method's last separation result (diagnostics, tests).
+// budgeted). `separation` is the method's last separation result (diagnostics, tests);
+// `elements` says which element group the pipeline declares (declareWakeOutputs).
 struct WakeStages {
   Stage synthesis;
   Stage advection;
+  WakeElements elements = WakeElements::kFilaments;
   std::shared_ptr<const SeparationResult> separation;
 };
 
 // Returns true when this step emits (and advances state.next_emission_time to the next k / f).
 // Sets wake_diagnostics.separation_points and zeroes elements_emitted.
-// `saved` gets last step's u' (fluid.induced_velocity) before it is taken out, for steps that
+// `saved` gets last step's u' (the kInducedVelocity field) before it is taken out, for steps that
 // reuse it (WakeParameters::evaluation_interval).
 bool beginWakeStep(SimulationState& state, SeparationResult& separation, std::vector<Vec3>& saved);
 

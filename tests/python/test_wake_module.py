@@ -306,6 +306,57 @@ def test_vortex_particles_and_plain_wcsph_have_no_filaments():
     assert lo[0] > hi[0]  # no wake stage: empty box
 
 
+def test_declared_fields_counters_and_groups_are_what_the_output_holds(tmp_path):
+    """The generic accessors read the variant's declarations (core/field_table.h): the same
+    names and values as the file's frame datasets and step columns."""
+    sim = _cylinder("filament")
+    while sim.time < 0.25:
+        sim.step()
+    names = sim.field_names()
+    assert names[:7] == ["id", "positions", "velocities", "acceleration", "mass", "density",
+                         "pressure"]
+    assert "induced_velocity" in names and "micro_rotation" not in names
+    np.testing.assert_array_equal(sim.field("induced_velocity"), sim.induced_velocities)
+    np.testing.assert_array_equal(sim.field("positions"), sim.positions)
+    with pytest.raises(KeyError):
+        sim.field("no_such_field")
+    counters = sim.step_counters()
+    d = sim.wake_diagnostics()
+    assert set(counters) == {"separation_points", "elements_emitted", "liquid_in_region",
+                             "max_induced_speed", "filaments_alive", "filament_nodes",
+                             "total_circulation"}
+    assert all(counters[k] == d[k] for k in counters) and counters["filaments_alive"] > 0
+    assert sim.element_groups() == ["", "filaments"]
+    group = sim.elements("filaments")
+    for k, v in sim.filaments().items():
+        np.testing.assert_array_equal(group[k], v)
+    assert "next_emission_time" not in group  # checkpoint only
+    with pytest.raises(KeyError):
+        sim.elements("vortex_particles")
+
+    sim.write(tmp_path / "run.h5", steps=sim.step_count + 2)  # `steps` counts from the start
+    with h5py.File(tmp_path / "run.h5", "r") as f:
+        last = f["frames"][sorted(f["frames"])[-1]]
+        assert set(counters) <= set(f["steps"].keys())
+        assert "vortex_particles" not in f["steps"] and "surface_particles" not in f["steps"]
+        assert f["steps"]["filaments_alive"][-1] == sim.step_counters()["filaments_alive"]
+        assert set(last["filaments"].keys()) == set(group.keys())
+        assert last["filaments"]["circulation"].attrs["unit"] in ("m^2/s", b"m^2/s")
+        assert "induced_velocity" not in last  # checkpoint only, as declared
+
+
+def test_micropolar_declares_its_micro_rotation():
+    doc = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    sim = wake.Simulation(doc, variant="micropolar", threads=1)
+    sim.step(2)
+    assert sim.field_names()[7:] == ["micro_rotation"]
+    np.testing.assert_array_equal(sim.field("micro_rotation"), sim.micro_rotations)
+    assert sim.step_counters() == {} and sim.element_groups() == []
+    plain = wake.Simulation(doc, variant="wcsph", threads=1)
+    assert len(plain.field_names()) == 7
+    assert plain.micro_rotations.shape == (plain.liquid_count, 3) and not plain.micro_rotations.any()
+
+
 def test_energy_matches_the_views_and_the_boundary_pressure_is_exposed():
     """sim.energy() against numpy sums over the views (kinetic, gravitational) and its own total;
     the ghost boundary pressure is non-negative and positive on the wetted floor."""

@@ -74,13 +74,15 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(c.time, s.time);
   EXPECT_EQ(c.dt, s.dt);
   EXPECT_EQ(c.stats.dt_cfl, s.stats.dt_cfl);
-  EXPECT_EQ(c.fluid.position, s.fluid.position);
-  EXPECT_EQ(c.fluid.velocity, s.fluid.velocity);
-  EXPECT_EQ(c.fluid.acceleration, s.fluid.acceleration);
-  EXPECT_EQ(c.fluid.mass, s.fluid.mass);
-  EXPECT_EQ(c.fluid.density, s.fluid.density);
-  EXPECT_EQ(c.fluid.pressure, s.fluid.pressure);
-  EXPECT_EQ(c.fluid.id, s.fluid.id);
+  EXPECT_EQ(c.liquidColumn<Vec3>("positions"), s.fluid.position);
+  EXPECT_EQ(c.liquidColumn<Vec3>("velocities"), s.fluid.velocity);
+  EXPECT_EQ(c.liquidColumn<Vec3>("acceleration"), s.fluid.acceleration);
+  EXPECT_EQ(c.liquidColumn<double>("mass"), s.fluid.mass);
+  EXPECT_EQ(c.liquidColumn<double>("density"), s.fluid.density);
+  EXPECT_EQ(c.liquidColumn<double>("pressure"), s.fluid.pressure);
+  EXPECT_EQ(c.liquidColumn<std::uint32_t>("id"), s.fluid.id);
+  EXPECT_EQ(c.liquid.size(), 7u);  // plain WCSPH declares no field of its own
+  EXPECT_TRUE(c.groups.empty());
   EXPECT_EQ(c.boundary_position, s.boundary.position);
   EXPECT_EQ(c.boundary_velocity, s.boundary.velocity);
   EXPECT_EQ(c.boundary_volume, s.boundary.volume);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/induced_velocity.h"
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
 #include "runner/scene_config.h"
@@ -29,11 +30,12 @@ std::vector<Vec3> accelerations(bool on_induced, Motion motion) {
   doc["fluid"]["viscosity_on_induced"] = on_induced;
   auto state = buildInitialState(parseScene(doc, "<tank>"));
   FluidParticles& f = state->fluid;
+  std::vector<Vec3>& induced = f.declare(kInducedVelocity);  // the test plays the wake stage
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 v{0.25 * f.position[i].z, 0.0, 0.0};
     const Vec3 w{0.0, 2.0 * f.position[i].x, 0.0};  // a shear the viscosity acts on
     f.velocity[i] = motion == Motion::kResolved ? v : v + w;
-    f.induced_velocity[i] = motion == Motion::kWInduced ? w : Vec3{};
+    induced[i] = motion == Motion::kWInduced ? w : Vec3{};
   }
   updateFluidNeighbours(*state);
   updateBoundaryNeighbours(*state);

@@ -21,6 +21,7 @@
 #include <random>
 #include <vector>
 
+#include "core/induced_velocity.h"
 #include "core/simulation_state.h"
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"
@@ -206,8 +207,9 @@ Accelerations oracleAccelerations(const SimulationState& s, bool unclamped_ghost
   const BoundaryParticles& b = s.boundary;
   const SphParameters& p = s.sph;
   const double h = p.support_radius, c = p.speed_of_sound, rho0 = p.rest_density;
+  const std::vector<Vec3>* induced = f.find(kInducedVelocity);  // none without a wake stage
   auto resolved = [&](std::size_t i) {
-    return p.viscosity_on_induced ? f.velocity[i] : f.velocity[i] - f.induced_velocity[i];
+    return p.viscosity_on_induced || !induced ? f.velocity[i] : f.velocity[i] - (*induced)[i];
   };
   const bool hydrostatic = p.pressure_reference == PressureReference::kHydrostatic;
   auto reference = [&](const Vec3& x) { return oracleReference(p, x); };
@@ -459,8 +461,10 @@ void setForceInputs(SimulationState& state, bool induced) {
   for (std::size_t k = 0; k < b.size(); ++k)
     b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
   FluidParticles& f = state.fluid;
-  for (std::size_t i = 0; induced && i < f.size(); i += 2)
-    f.induced_velocity[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
+  if (!induced) return;
+  std::vector<Vec3>& u = f.declare(kInducedVelocity);  // the test plays the wake stage
+  for (std::size_t i = 0; i < f.size(); i += 2)
+    u[i] = {0.5 * f.velocity[i].y, -0.4, 0.2 * f.velocity[i].x};
 }
 
 // pressure_viscosity_forces.h against oracleAccelerations, for the three boundary pressure modes,

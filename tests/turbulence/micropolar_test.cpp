@@ -27,15 +27,23 @@
 namespace wake {
 namespace {
 
+// A lattice block with the model's field declared, as the micropolar pipeline declares it.
+std::unique_ptr<SimulationState> micropolarLattice(int n, int nz,
+                                                   const std::function<Vec3(Vec3)>& v) {
+  auto s = lattice(n, nz, v);
+  s->fluid.declare(kMicroRotation);
+  return s;
+}
+
 Vec3 rigid(const Vec3& omega, const Vec3& x) {
   return cross(omega, x);
 }
 
 TEST(Micropolar, RigidlyRotatingBlockIsInEquilibriumUpToItsCorners) {
   const Vec3 omega{0.4, -0.7, 1.2};  // rad/s
-  auto s = lattice(5, 5, [&](Vec3 x) { return rigid(omega, x); });
+  auto s = micropolarLattice(5, 5, [&](Vec3 x) { return rigid(omega, x); });
   FluidParticles& f = s->fluid;
-  std::fill(f.micro_rotation.begin(), f.micro_rotation.end(), omega);
+  std::fill(f.field(kMicroRotation).begin(), f.field(kMicroRotation).end(), omega);
   MicropolarParameters p;
   auto field = std::make_shared<MicropolarField>();
   auto [coupling, update] = makeMicropolarStages(p, field);
@@ -54,7 +62,7 @@ TEST(Micropolar, RigidlyRotatingBlockIsInEquilibriumUpToItsCorners) {
   s->dt = 1e-3;
   for (int k = 0; k < 100; ++k) update.run(*s);
   double drift = 0.0;
-  for (const Vec3& w : f.micro_rotation) drift = std::max(drift, norm(w - omega));
+  for (const Vec3& w : f.field(kMicroRotation)) drift = std::max(drift, norm(w - omega));
   EXPECT_LT(drift, 1e-11);
 }
 
@@ -65,7 +73,7 @@ struct SpinUp {
 
 SpinUp spinUp(double dt, int steps) {
   const Vec3 omega{0.0, 0.0, 2.0};
-  auto s = lattice(3, 3, [&](Vec3 x) { return rigid(omega, x); });
+  auto s = micropolarLattice(3, 3, [&](Vec3 x) { return rigid(omega, x); });
   MicropolarParameters p;
   p.coupling_viscosity = 0.15;
   p.inverse_microinertia = 50.0;  // 2 k = 15 1/s
@@ -76,7 +84,7 @@ SpinUp spinUp(double dt, int steps) {
   const Vec3 discrete = omega * (1.0 - std::pow(1.0 + 2.0 * k * dt, -steps));
   const Vec3 exact = omega * (1.0 - std::exp(-2.0 * k * dt * steps));
   SpinUp r;
-  for (const Vec3& w : s->fluid.micro_rotation)
+  for (const Vec3& w : s->fluid.field(kMicroRotation))
     r.worst_discrete = std::max(r.worst_discrete, norm(w - discrete) / norm(discrete));
   r.error = norm(discrete - exact) / norm(exact);
   return r;
@@ -93,13 +101,14 @@ TEST(Micropolar, SpinRelaxesTowardsHalfTheVorticityAtTheClosedFormRate) {
 }
 
 TEST(Micropolar, CurlOfALinearMicroRotationIsExactEverywhere) {
-  auto s = lattice(4, 4, [](Vec3) { return Vec3{}; });
+  auto s = micropolarLattice(4, 4, [](Vec3) { return Vec3{}; });
   FluidParticles& f = s->fluid;
   // omega = B x, curl = (B_zy - B_yz, B_xz - B_zx, B_yx - B_xy) = (0.7 + 0.4, 0.2 - 0.9, 1.5 + 0.5)
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 x = f.position[i];
-    f.micro_rotation[i] = {0.3 * x.x - 0.5 * x.y + 0.2 * x.z, 1.5 * x.x - 0.1 * x.y - 0.4 * x.z,
-                           0.9 * x.x + 0.7 * x.y + 0.6 * x.z};
+    f.field(kMicroRotation)[i] = {0.3 * x.x - 0.5 * x.y + 0.2 * x.z,
+                                  1.5 * x.x - 0.1 * x.y - 0.4 * x.z,
+                                  0.9 * x.x + 0.7 * x.y + 0.6 * x.z};
   }
   MicropolarParameters p;
   auto field = std::make_shared<MicropolarField>();
@@ -129,15 +138,15 @@ double brookshawLatticeSum(const SimulationState& s) {
 }
 
 TEST(Micropolar, LaplacianOfAQuadraticIsExactUpToTheLatticeSum) {
-  auto s = lattice(5, 5, [](Vec3) { return Vec3{}; });
+  auto s = micropolarLattice(5, 5, [](Vec3) { return Vec3{}; });
   FluidParticles& f = s->fluid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 x = f.position[i];
     const double q = x.x * x.x + 2.0 * x.y * x.y - 0.5 * x.z * x.z + x.x * x.y;  // lap = 5
-    f.micro_rotation[i] = {q, -2.0 * q, 0.0};
+    f.field(kMicroRotation)[i] = {q, -2.0 * q, 0.0};
   }
   std::vector<Vec3> lap;
-  const double d_max = microRotationLaplacian(*s, f.micro_rotation, lap);
+  const double d_max = microRotationLaplacian(*s, f.field(kMicroRotation), lap);
   const double c = brookshawLatticeSum(*s);
   std::printf("Brookshaw lattice sum c_L = %.6f, max diagonal %.4g 1/m^2\n", c, d_max);
   EXPECT_NEAR(c, 1.0, 0.1);
@@ -153,22 +162,22 @@ TEST(Micropolar, LaplacianOfAQuadraticIsExactUpToTheLatticeSum) {
 }
 
 TEST(Micropolar, DiffusionConservesTotalSpinAndKeepsAMaximumPrinciple) {
-  auto s = lattice(4, 4, [](Vec3) { return Vec3{}; });
+  auto s = micropolarLattice(4, 4, [](Vec3) { return Vec3{}; });
   FluidParticles& f = s->fluid;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (std::size_t i = 0; i < f.size(); ++i) {
-    f.micro_rotation[i] = {u(rng), u(rng), u(rng)};
+    f.field(kMicroRotation)[i] = {u(rng), u(rng), u(rng)};
     f.density[i] *= 1.0 + 0.05 * u(rng);  // unequal: V_j = m_j / rho_j would not conserve
   }
   auto total = [&] {
     Vec3 t{};
-    for (std::size_t i = 0; i < f.size(); ++i) t += f.micro_rotation[i] * f.mass[i];
+    for (std::size_t i = 0; i < f.size(); ++i) t += f.field(kMicroRotation)[i] * f.mass[i];
     return t;
   };
   auto largest = [&] {
     double m = 0.0;
-    for (const Vec3& w : f.micro_rotation)
+    for (const Vec3& w : f.field(kMicroRotation))
       m = std::max({m, std::abs(w.x), std::abs(w.y), std::abs(w.z)});
     return m;
   };
@@ -197,10 +206,12 @@ struct Balance {
 // times the same envelope. Rates of P = sum m v and L = sum m (x x v + Theta omega).
 Balance momentumBalance(double sigma, int n) {
   auto envelope = [sigma](Vec3 x) { return std::exp(-squaredNorm(x) / (sigma * sigma)); };
-  auto s = lattice(n, n, [&](Vec3 x) { return Vec3{-x.y, x.x, 0.2 * x.x} * (3.0 * envelope(x)); });
+  auto s = micropolarLattice(n, n, [&](Vec3 x) {
+    return Vec3{-x.y, x.x, 0.2 * x.x} * (3.0 * envelope(x));
+  });
   FluidParticles& f = s->fluid;
   for (std::size_t i = 0; i < f.size(); ++i)
-    f.micro_rotation[i] = Vec3{0.3, -0.2, 1.0} * (2.0 * envelope(f.position[i]));
+    f.field(kMicroRotation)[i] = Vec3{0.3, -0.2, 1.0} * (2.0 * envelope(f.position[i]));
   MicropolarParameters p;
   MicropolarField field;
   computeMicropolarCurls(*s, field);
@@ -211,7 +222,7 @@ Balance momentumBalance(double sigma, int n) {
     const Vec3 a = field.rotation_curl[i] * p.coupling_viscosity;
     // Theta domega/dt without diffusion (which conserves sum m omega on its own, above).
     const Vec3 spin =
-        (field.velocity_curl[i] - f.micro_rotation[i] * 2.0) * (k / p.inverse_microinertia);
+        (field.velocity_curl[i] - f.field(kMicroRotation)[i] * 2.0) * (k / p.inverse_microinertia);
     dP += a * f.mass[i];
     dL += (cross(f.position[i], a) + spin) * f.mass[i];
     sp += f.mass[i] * norm(a);
@@ -233,7 +244,7 @@ TEST(Micropolar, MomentaAreConservedForFieldsInsideTheBlock) {
 }
 
 TEST(Micropolar, RejectsBadParametersAndMismatchedFields) {
-  auto s = lattice(2, 2, [](Vec3) { return Vec3{}; });
+  auto s = micropolarLattice(2, 2, [](Vec3) { return Vec3{}; });
   MicropolarParameters p;
   MicropolarField field;
   EXPECT_THROW(advanceMicroRotation(*s, p, field, 1e-3), std::invalid_argument);  // no curls yet
@@ -249,7 +260,7 @@ TEST(Micropolar, RejectsBadParametersAndMismatchedFields) {
     bad.*key = std::nan("");
     EXPECT_THROW(makeMicropolarStages(bad), std::invalid_argument);
   }
-  s->fluid.micro_rotation.pop_back();
+  s->fluid.field(kMicroRotation).pop_back();
   EXPECT_THROW(computeMicropolarCurls(*s, field), std::invalid_argument);
 }
 

@@ -13,6 +13,7 @@
 #include "runner/scene_error.h"
 #include "runner/simulation.h"
 #include "swirl_scene.h"
+#include "turbulence/micropolar.h"
 #include "variants/variant_registry.h"
 
 namespace wake {
@@ -89,11 +90,11 @@ TEST(MicropolarScene, MicroRotationFollowsItsParticleThroughTheResort) {
   doc["discretisation"]["resort_interval"] = 5;
   Simulation sim(parseScene(doc, "mp"), "micropolar", makeDefaultRegistry(), 1);
   FluidParticles& f = sim.state().fluid;
-  for (std::size_t i = 0; i < f.size(); ++i) f.micro_rotation[i] = {0.0, 0.0, 1.0 * f.id[i]};
+  for (std::size_t i = 0; i < f.size(); ++i) f.field(kMicroRotation)[i] = {0.0, 0.0, 1.0 * f.id[i]};
   for (int k = 0; k < 12; ++k) sim.step();
   std::size_t moved = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
-    EXPECT_EQ(f.micro_rotation[i].z, 1.0 * f.id[i]) << i;
+    EXPECT_EQ(f.field(kMicroRotation)[i].z, 1.0 * f.id[i]) << i;
     moved += f.id[i] != i;
   }
   EXPECT_GT(moved, 0u);  // the re-sort did change the order

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../runner/scene_paths.h"
+#include "core/induced_velocity.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
 #include "variants/variant_registry.h"
@@ -32,9 +33,9 @@ double meanStaleness(int interval) {
     std::vector<Vec3> points, stale;
     for (std::size_t i = 0; i < s.fluid.size(); ++i)
       if (wakeState(s).region.contains(s.fluid.position[i]) &&
-          squaredNorm(s.fluid.induced_velocity[i]) > 0) {
+          squaredNorm(s.fluid.field(kInducedVelocity)[i]) > 0) {
         points.push_back(s.fluid.position[i]);
-        stale.push_back(s.fluid.induced_velocity[i]);
+        stale.push_back(s.fluid.field(kInducedVelocity)[i]);
       }
     std::vector<Vec3> fresh(points.size());
     inducedVelocity(wakeState(s).filaments, points, fresh);

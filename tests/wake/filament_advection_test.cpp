@@ -65,6 +65,7 @@ void stepOnce(bool self_induction, double& displacement, double& self_speed) {
   self_speed = 0.0;
   for (const Vec3& v : u) self_speed += v.z / static_cast<double>(u.size());
   WakeStages stages = makeFilamentWakeStages();
+  declareWakeOutputs(*s, stages.elements);  // what the filament pipeline declares
   stages.synthesis.run(*s);
   ASSERT_GT(wakeState(*s).diagnostics.liquid_in_region, 13000u);
   ASSERT_GT(wakeState(*s).diagnostics.max_induced_speed, 0.0);

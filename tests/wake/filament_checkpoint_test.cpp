@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
 #include "../runner/scene_paths.h"
+#include "core/induced_velocity.h"
 #include "runner/checkpoint.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
@@ -31,13 +33,26 @@ TEST(FilamentCheckpoint, ResumedRunIsBitIdentical) {
       (std::filesystem::temp_directory_path() / "wake_filament_checkpoint.ckpt").string();
   writeCheckpoint(path, makeCheckpoint(full, 1.0, 1.0));
   const Checkpoint c = readCheckpoint(path);
-  ASSERT_GT(c.filaments.filamentCount(), 0u);
-  EXPECT_EQ(c.filaments.nodeCount(), wakeState(full.state()).filaments.nodeCount());
-  EXPECT_EQ(c.next_emission_time, wakeState(full.state()).next_emission_time);
+  const StoredGroup* stored = c.group("filaments");
+  ASSERT_NE(stored, nullptr);
+  ASSERT_GT(storedColumn<std::uint64_t>(stored->columns, "count").size(), 0u);
+  EXPECT_EQ(storedColumn<Vec3>(stored->columns, "nodes").size(),
+            wakeState(full.state()).filaments.nodeCount());
+  EXPECT_EQ(storedColumn<double>(stored->columns, "next_emission_time"),
+            std::vector<double>{wakeState(full.state()).next_emission_time});
+  EXPECT_EQ(c.liquidColumn<Vec3>("induced_velocity"), full.state().fluid.field(kInducedVelocity));
 
   Simulation resumed(parseScene(nlohmann::json::parse(c.scene_document), c.scene_origin), c.variant,
                      makeDefaultRegistry(), 1);
   ASSERT_EQ(c.variant, "filament");
+  // A filament whose nodes lie outside the node array is refused and the state left as it was.
+  Checkpoint damaged = c;
+  for (StoredGroup& g : damaged.groups)
+    for (StoredColumn& col : g.columns)
+      if (col.name == "first") std::get<std::vector<std::uint64_t>>(col.values)[0] = 1u << 30;
+  EXPECT_THROW(restoreCheckpoint(damaged, resumed.state()), CheckpointError);
+  EXPECT_EQ(resumed.state().step, 0);
+  EXPECT_EQ(wakeState(resumed.state()).filaments.filamentCount(), 0u);
   restoreCheckpoint(c, resumed.state());
   const double t_checkpoint = full.state().time;
   for (int k = 0; k < 40; ++k) {
@@ -55,7 +70,8 @@ TEST(FilamentCheckpoint, ResumedRunIsBitIdentical) {
     ASSERT_EQ(a.fluid.id[i], b.fluid.id[i]) << "slot " << i;
     ASSERT_EQ(a.fluid.position[i], b.fluid.position[i]) << "slot " << i;
     ASSERT_EQ(a.fluid.velocity[i], b.fluid.velocity[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.induced_velocity[i], b.fluid.induced_velocity[i]) << "slot " << i;
+    ASSERT_EQ(a.fluid.field(kInducedVelocity)[i], b.fluid.field(kInducedVelocity)[i])
+        << "slot " << i;
   }
   ASSERT_EQ(wakeState(a).filaments.filamentCount(), wakeState(b).filaments.filamentCount());
   ASSERT_GT(wakeState(a).filaments.filamentCount(), 0u);

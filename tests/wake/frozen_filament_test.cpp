@@ -121,7 +121,7 @@ AxisFlow axisFlow(const SimulationState& s) {
   for (std::size_t i = 0; i < s.fluid.size(); ++i) {
     if (norm(s.fluid.position[i] - Vec3{0.25, 0.25, 0.15}) > 0.04) continue;
     out.total += s.fluid.velocity[i].z;
-    out.induced += s.fluid.induced_velocity[i].z;
+    out.induced += s.fluid.field(kInducedVelocity)[i].z;
     ++count;
   }
   if (count > 0) out.total /= count, out.induced /= count;
@@ -243,7 +243,7 @@ double keptShareAfter(int steps, const TankSetting& tank) {
   Simulation sim(openTank(tank), "frozen_ring", registryWith(ring), 2);
   for (int k = 0; k < steps; ++k) sim.step();
   const FluidParticles& f = sim.state().fluid;
-  return shareOf(f, [&](std::size_t i) { return f.induced_velocity[i]; });
+  return shareOf(f, [&](std::size_t i) { return f.field(kInducedVelocity)[i]; });
 }
 
 // Issue 17, item 1: u' survives the SPH step. A ring resolved by the particles (resolvedRing:

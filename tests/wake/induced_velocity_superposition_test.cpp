@@ -20,6 +20,7 @@ FluidParticles threeParticles() {
   f.add({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 1.0, 1000.0, 0);
   f.add({0.5, 0.0, 0.0}, {0.0, 1.0, 0.0}, 1.0, 1000.0, 1);
   f.add({2.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0, 1000.0, 2);
+  f.declare(kInducedVelocity);  // as the wake pipelines declare it
   return f;
 }
 
@@ -46,20 +47,20 @@ TEST(InducedVelocitySuperposition, ReplaceTakesLastStepsPartOut) {
   EXPECT_EQ(f.velocity[0], (Vec3{1.125, 0.25, -0.5}));
   EXPECT_EQ(f.velocity[1], (Vec3{0.25, 1.25, -0.5}));
   EXPECT_EQ(f.velocity[2], sph[2]);  // outside Cv: untouched
-  EXPECT_EQ(f.induced_velocity[0], (Vec3{0.125, 0.25, -0.5}));
-  EXPECT_EQ(f.induced_velocity[2], (Vec3{}));
+  EXPECT_EQ(f.field(kInducedVelocity)[0], (Vec3{0.125, 0.25, -0.5}));
+  EXPECT_EQ(f.field(kInducedVelocity)[2], (Vec3{}));
 
   // Next step: particle 1 has left Cv. Its last u' still comes out; only particle 0 gets u_B.
   f.position[1] = {3.0, 0.0, 0.0};
   removeInducedVelocity(f, WakeParameters::Superposition::kReplace);
   EXPECT_EQ(f.velocity, sph);
-  for (const Vec3& u : f.induced_velocity) EXPECT_EQ(u, (Vec3{}));
+  for (const Vec3& u : f.field(kInducedVelocity)) EXPECT_EQ(u, (Vec3{}));
   r = addInducedVelocity(f, kRegion, fieldB, work, 0.0);
   EXPECT_EQ(r.liquid_in_region, 1u);
   EXPECT_EQ(r.max_induced_speed, 0.75);
   EXPECT_EQ(f.velocity[0], (Vec3{1.0, 0.0, 0.75}));
   EXPECT_EQ(f.velocity[1], sph[1]);
-  EXPECT_EQ(f.induced_velocity[1], (Vec3{}));
+  EXPECT_EQ(f.field(kInducedVelocity)[1], (Vec3{}));
 
   // A hundred steps of the same field: still SPH + one u', never more.
   for (int k = 0; k < 100; ++k) {
@@ -83,13 +84,13 @@ TEST(InducedVelocitySuperposition, AccumulateAddsEveryStep) {
   removeInducedVelocity(f, WakeParameters::Superposition::kAccumulate);
   addInducedVelocity(f, kRegion, fieldA, work, 0.0);
   removeInducedVelocity(f, WakeParameters::Superposition::kAccumulate);
-  for (const Vec3& u : f.induced_velocity) EXPECT_EQ(u, (Vec3{}));  // zeroed, not subtracted
+  for (const Vec3& u : f.field(kInducedVelocity)) EXPECT_EQ(u, (Vec3{}));  // zeroed, not subtracted
   EXPECT_EQ(f.velocity[0], (Vec3{1.125, 0.25, -0.5}));
   addInducedVelocity(f, kRegion, fieldB, work, 0.0);
   EXPECT_EQ(f.velocity[0], (Vec3{1.125, 0.25, 0.25}));  // SPH + u_A + u_B
   EXPECT_EQ(f.velocity[1], (Vec3{0.25, 1.25, 0.25}));
   EXPECT_EQ(f.velocity[2], sph[2]);
-  EXPECT_EQ(f.induced_velocity[0], (Vec3{0.0, 0.0, 0.75}));  // this step's part only
+  EXPECT_EQ(f.field(kInducedVelocity)[0], (Vec3{0.0, 0.0, 0.75}));  // this step's part only
   for (int k = 0; k < 100; ++k) {
     removeInducedVelocity(f, WakeParameters::Superposition::kAccumulate);
     addInducedVelocity(f, kRegion, fieldB, work, 0.0);

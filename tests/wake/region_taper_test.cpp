@@ -46,6 +46,7 @@ TEST(RegionTaper, SuperpositionAddsTheTaperedField) {
   FluidParticles fluid;
   std::uint32_t id = 0;
   for (const double x : {0.2, 1.0, 5.0, 9.9, 11.0}) fluid.add({x, 0.0, 0.0}, {}, 1.0, 1000.0, id++);
+  fluid.declare(kInducedVelocity);
   const InducedVelocityField field = [](std::span<const Vec3> x, std::span<Vec3> u) {
     for (std::size_t i = 0; i < x.size(); ++i) u[i] = {0.0, 2.0, 0.0};
   };
@@ -56,9 +57,10 @@ TEST(RegionTaper, SuperpositionAddsTheTaperedField) {
   EXPECT_NEAR(fluid.velocity[0].y, 2.0 * q * q * (3.0 - 2.0 * q), 1e-15);
   EXPECT_EQ(fluid.velocity[1].y, 2.0);
   EXPECT_EQ(fluid.velocity[2].y, 2.0);
-  EXPECT_NEAR(fluid.induced_velocity[3].y, 2.0 * 0.125 * 0.125 * (3.0 - 0.25), 1e-14);
+  EXPECT_NEAR(fluid.field(kInducedVelocity)[3].y, 2.0 * 0.125 * 0.125 * (3.0 - 0.25), 1e-14);
   EXPECT_EQ(fluid.velocity[4].y, 0.0);  // outside Cv
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(fluid.velocity[i].y, fluid.induced_velocity[i].y);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(fluid.velocity[i].y, fluid.field(kInducedVelocity)[i].y);
   EXPECT_EQ(r.max_induced_speed, 2.0);
 }
 

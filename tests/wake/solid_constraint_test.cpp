@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/induced_velocity.h"
 #include "core/simulation_state.h"
 #include "vortex/filament_set.h"
 #include "wake/filament_wake_stages.h"
@@ -135,7 +136,7 @@ std::unique_ptr<SimulationState> stillLiquidPushedDown() {
     for (int j = 0; j < 16; ++j)
       for (int k = 0; k < 10; ++k)
         s->fluid.add({-0.75 + 0.1 * i, -0.75 + 0.1 * j, 0.05 + 0.1 * k}, {}, 1.0, 1000.0, id++);
-  s->fluid.induced_velocity.assign(s->fluid.size(), Vec3{0.0, 0.0, 1.0});
+  s->fluid.declare(kInducedVelocity).assign(s->fluid.size(), Vec3{0.0, 0.0, 1.0});
   s->fluid_grid.build(s->fluid.position);
   wakeState(*s).region = box;
   wakeState(*s).parameters.core_radius = 0.05;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../runner/scene_paths.h"
+#include "core/induced_velocity.h"
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
 #include "variants/variant_registry.h"
@@ -107,7 +108,7 @@ TEST(TreeSummationOnWake, SceneKeySelectsTheTree) {
   for (std::size_t i = 0; i < s.fluid.size(); ++i)
     if (wakeState(s).region.contains(s.fluid.position[i])) {
       points.push_back(s.fluid.position[i]);
-      carried.push_back(s.fluid.induced_velocity[i]);
+      carried.push_back(s.fluid.field(kInducedVelocity)[i]);
     }
   ASSERT_GT(points.size(), 100u);
   std::vector<Vec3> tree(points.size()), direct(points.size());

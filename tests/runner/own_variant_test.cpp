@@ -1,0 +1,178 @@
+// A variant with a per-particle field and a step counter of its own, built the way the README's
+// "Adding a variant" says: its stage code (this file's first half), one registry line and one
+// CMake line, and nothing in the runner. The output's frames, the step table, the XDMF sidecar
+// and the checkpoint must carry both, by their declarations alone.
+//
+// The field is each particle's age in steps (+1 at the end of every step), so it remembers: if
+// the Z-order re-sorting, the channel's outflow removal or its inflow injection did not carry it
+// along, ages would mix. The oracle is a map id -> steps seen, kept by the test from the ids
+// present after each step. The static cylinder's channel re-sorts every 20 steps, removes liquid
+// at its outflow from the start and injects its first layer after about 35 steps.
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/simulation_state.h"
+#include "runner/checkpoint.h"
+#include "runner/hdf5_output.h"
+#include "runner/run_loop.h"
+#include "runner/scene_config.h"
+#include "runner/simulation.h"
+#include "scene_paths.h"
+#include "variants/variant_registry.h"
+#include "variants/wcsph_stages.h"
+
+namespace wake {
+namespace {
+
+// ---- the variant's stage code --------------------------------------------------------------
+inline constexpr ParticleField<double> kAge{
+    {"age_steps", "1", "steps since the particle entered the liquid"}};
+
+Pipeline makeAgingPipeline(SimulationState& state) {
+  state.fluid.declare(kAge);
+  state.fields.add(StepCounter{{"newborn_particles", "1", "particles of age 1 after the step"},
+                               [](const SimulationState& s) {
+                                 const std::vector<double>& age = s.fluid.field(kAge);
+                                 return static_cast<double>(
+                                     std::count(age.begin(), age.end(), 1.0));
+                               }});
+  Pipeline p;
+  appendSphForceStages(p, state);
+  appendSphIntegrationStages(p, state);
+  p.append({"aging", TimingColumn::kSphSolver, [](SimulationState& s) {
+              for (double& a : s.fluid.field(kAge)) a += 1.0;
+            }});
+  return p;
+}
+// ---- end of the variant ----------------------------------------------------------------------
+
+VariantRegistry registryWithAging() {
+  VariantRegistry r = makeDefaultRegistry();
+  r.add({"aging", "WCSPH that counts each particle's age in steps", makeAgingPipeline});
+  return r;
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+// Steps `sim` n times and counts, per id, the steps it was present after.
+void stepAndCount(Simulation& sim, int n, std::map<std::uint32_t, double>& seen) {
+  for (int k = 0; k < n; ++k) {
+    sim.step();
+    for (const std::uint32_t id : sim.state().fluid.id) seen[id] += 1.0;
+  }
+}
+
+void expectAgesAreTheOracles(const FluidParticles& f, const std::map<std::uint32_t, double>& seen) {
+  const std::vector<double>& age = f.field(kAge);
+  ASSERT_EQ(age.size(), f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) ASSERT_EQ(age[i], seen.at(f.id[i])) << "slot " << i;
+}
+
+TEST(OwnVariant, ItsFieldFollowsResortRemovalAndInjection) {
+  Simulation sim(loadSceneFile(test::scenePath("cylinder_static_quick")), "aging",
+                 registryWithAging(), 1);
+  const std::size_t start = sim.state().fluid.size();
+  std::map<std::uint32_t, double> seen;
+  stepAndCount(sim, 39, seen);
+  const SimulationState& s = sim.state();
+  // Injected particles are younger than the rest before the re-sort at step 40, so a permutation
+  // that lost the field would mix ages there.
+  ASSERT_GT(s.channel->injected, 0u);
+  ASSERT_GT(s.channel->removed, 0u);
+  stepAndCount(sim, 6, seen);
+  expectAgesAreTheOracles(s.fluid, seen);
+  std::size_t newborn = 0;
+  for (const std::uint32_t id : s.fluid.id) newborn += seen.at(id) == 1.0;
+  EXPECT_EQ(s.fields.findCounter("newborn_particles")->value(s), static_cast<double>(newborn));
+  EXPECT_EQ(s.fluid.size(), start + s.channel->injected - s.channel->removed);
+}
+
+TEST(OwnVariant, OutputAndSidecarCarryItsFieldAndCounter) {
+  const std::string path = tempPath("wake_own_variant.h5");
+  Simulation sim(loadSceneFile(test::scenePath("cylinder_static_quick")), "aging",
+                 registryWithAging(), 1);
+  {
+    Hdf5Output out(path, sim, "test");
+    RunLimits limits;
+    limits.steps = 40;
+    limits.output_interval = 1e9;  // frames at the start and the end only
+    ASSERT_EQ(runSimulation(sim, out, limits, nullptr).status, RunStatus::kCompleted);
+  }
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  H5::DataSet age = f.openDataSet("/frames/000001/age_steps");
+  hsize_t rows = 0;
+  age.getSpace().getSimpleExtentDims(&rows);
+  ASSERT_EQ(rows, sim.state().fluid.size());
+  std::vector<double> ages(rows);
+  age.read(ages.data(), H5::PredType::NATIVE_DOUBLE);
+  std::vector<std::uint32_t> ids(rows);
+  f.openDataSet("/frames/000001/id").read(ids.data(), H5::PredType::NATIVE_UINT32);
+  // Frame rows are sorted by id; the state's are in slot order.
+  std::map<std::uint32_t, double> by_id;
+  const FluidParticles& fl = sim.state().fluid;
+  for (std::size_t i = 0; i < fl.size(); ++i) by_id[fl.id[i]] = fl.field(kAge)[i];
+  for (hsize_t k = 0; k < rows; ++k) ASSERT_EQ(ages[k], by_id.at(ids[k])) << "row " << k;
+  EXPECT_EQ(*std::max_element(ages.begin(), ages.end()), 40.0);
+  std::string unit;
+  H5::Attribute a = age.openAttribute("unit");
+  a.read(a.getStrType(), unit);
+  EXPECT_EQ(unit, "1");
+
+  H5::DataSet newborn = f.openDataSet("/steps/newborn_particles");
+  newborn.getSpace().getSimpleExtentDims(&rows);
+  ASSERT_EQ(rows, 40u);
+  std::vector<double> counts(rows);
+  newborn.read(counts.data(), H5::PredType::NATIVE_DOUBLE);
+  std::vector<double> liquid(rows);
+  f.openDataSet("/steps/liquid_count").read(liquid.data(), H5::PredType::NATIVE_DOUBLE);
+  EXPECT_EQ(counts.front(), liquid.front());  // after step 1 every particle is of age 1
+  EXPECT_EQ(counts.back(), static_cast<double>(std::count(ages.begin(), ages.end(), 1.0)));
+
+  std::ifstream xmf(std::filesystem::path(path).replace_extension(".xmf"));
+  std::stringstream text;
+  text << xmf.rdbuf();
+  EXPECT_NE(text.str().find("Attribute Name=\"age_steps\""), std::string::npos);
+  EXPECT_NE(text.str().find(":/frames/000001/age_steps<"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+TEST(OwnVariant, CheckpointRestoresItsFieldAndOtherVariantsRefuseIt) {
+  const SceneConfig scene = loadSceneFile(test::scenePath("cylinder_static_quick"));
+  Simulation full(scene, "aging", registryWithAging(), 1);
+  std::map<std::uint32_t, double> seen;
+  stepAndCount(full, 25, seen);
+  const std::string path = tempPath("wake_own_variant.ckpt");
+  writeCheckpoint(path, makeCheckpoint(full, 1.0, 1.0));
+  const Checkpoint c = readCheckpoint(path);
+  EXPECT_EQ(c.liquidColumn<double>("age_steps"), full.state().fluid.field(kAge));
+
+  Simulation resumed(scene, "aging", registryWithAging(), 1);
+  restoreCheckpoint(c, resumed.state());
+  std::map<std::uint32_t, double> seen_after = seen;
+  stepAndCount(full, 20, seen);
+  stepAndCount(resumed, 20, seen_after);
+  expectAgesAreTheOracles(resumed.state().fluid, seen_after);
+  EXPECT_EQ(resumed.state().fluid.field(kAge), full.state().fluid.field(kAge));
+  EXPECT_EQ(resumed.state().fluid.position, full.state().fluid.position);
+
+  // Plain WCSPH does not declare the field: the checkpoint does not fit it, and says why.
+  Simulation plain(scene, "wcsph", makeDefaultRegistry(), 1);
+  try {
+    restoreCheckpoint(c, plain.state());
+    FAIL() << "restored an aging checkpoint into plain WCSPH";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("liquid fields"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace wake
