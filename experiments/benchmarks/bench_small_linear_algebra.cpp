@@ -26,7 +26,7 @@ std::unique_ptr<wake::Simulation> makeBlock(long particles, int threads) {
   auto sim = wake::bench::makeRestingBlock(particles, threads,
                                            {{"micropolar", {{"coupling_viscosity", 1e-3}}}});
   // A rotating, shearing velocity field, so that every sum is non-trivial.
-  wake::FluidParticles& f = sim->state().fluid;
+  wake::LiquidParticles& f = sim->state().liquid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const wake::Vec3 x = f.position[i];
     f.velocity[i] = {0.3 * x.y - 0.1 * x.z, -0.3 * x.x + 0.2 * x.z * x.z, 0.05 * x.x * x.y};
@@ -45,9 +45,9 @@ void perItem(benchmark::State& st, double items) {
 void BM_VelocityGradient(benchmark::State& st) {
   auto sim = makeBlock(st.range(0), static_cast<int>(st.range(1)));
   const wake::SimulationState& s = sim->state();
-  std::vector<wake::Mat3> out(s.fluid.size());
+  std::vector<wake::Mat3> out(s.liquid.size());
   for (auto _ : st) {
-    wake::sphVelocityGradient(s.fluid.position, s.fluid, s.fluid_grid, s.kernel, out);
+    wake::sphVelocityGradient(s.liquid.position, s.liquid, s.liquid_grid, s.kernel, out);
     benchmark::DoNotOptimize(out.data());
   }
   perItem(st, static_cast<double>(out.size()));
@@ -83,7 +83,7 @@ void BM_MicropolarCurls(benchmark::State& st) {
     wake::computeMicropolarCurls(sim->state(), field);
     benchmark::DoNotOptimize(field.velocity_curl.data());
   }
-  perItem(st, static_cast<double>(sim->state().fluid.size()));
+  perItem(st, static_cast<double>(sim->state().liquid.size()));
 }
 
 void sizes(benchmark::internal::Benchmark* b) {

@@ -32,9 +32,9 @@ std::unique_ptr<wake::Simulation> makeBlock(const benchmark::State& st, bool per
 }
 
 void report(benchmark::State& st, const wake::Simulation& sim) {
-  const double n = static_cast<double>(sim.state().fluid.size());
+  const double n = static_cast<double>(sim.state().liquid.size());
   st.counters["liquid"] = n;
-  st.counters["neighbours"] = static_cast<double>(sim.state().fluid_neighbours.totalPairs()) / n;
+  st.counters["neighbours"] = static_cast<double>(sim.state().liquid_neighbours.totalPairs()) / n;
   // 1 where the neighbour search's distance scan runs 8-wide (AVX-512), 0 for the scalar build.
   st.counters["avx512_scan"] = wake::radius_scan::vectorised() ? 1.0 : 0.0;
   // Seconds per particle per call (printed with an SI prefix, e.g. 350n).
@@ -63,7 +63,7 @@ void runSteps(benchmark::State& st, std::unique_ptr<wake::Simulation> sim) {
 }
 
 void BM_NeighbourSearch(benchmark::State& st) {
-  runStage(st, makeBlock(st, false), wake::updateFluidNeighbours);
+  runStage(st, makeBlock(st, false), wake::updateLiquidNeighbours);
 }
 void BM_BoundaryNeighbours(benchmark::State& st) {
   runStage(st, makeBlock(st, false), wake::updateBoundaryNeighbours);

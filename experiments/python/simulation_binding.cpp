@@ -188,7 +188,7 @@ py::dict frameColumns(const std::vector<NamedColumn>& columns) {
 
 // A declared liquid field as a view, or (N, 3) zeros (a copy) when the variant has no such stage.
 py::array attachedOrZeros(const py::object& s, const ParticleField<Vec3>& key) {
-  const FluidParticles& f = stateOf(s).fluid;
+  const LiquidParticles& f = stateOf(s).liquid;
   if (const std::vector<Vec3>* v = f.find(key)) return vectorView(*v, s);
   py::array_t<double> zeros({static_cast<py::ssize_t>(f.size()), py::ssize_t{3}});
   std::fill(zeros.mutable_data(), zeros.mutable_data() + zeros.size(), 0.0);
@@ -226,7 +226,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def_property_readonly("step_count", [](const PySimulation& s) { return s.sim().state().step; });
   c.def_property_readonly("dt", [](const PySimulation& s) { return s.sim().state().dt; });
   c.def_property_readonly("liquid_count",
-                          [](const PySimulation& s) { return s.sim().state().fluid.size(); });
+                          [](const PySimulation& s) { return s.sim().state().liquid.size(); });
   c.def_property_readonly("boundary_count",
                           [](const PySimulation& s) { return s.sim().state().boundary.size(); });
   c.def_property_readonly("variant", [](const PySimulation& s) { return s.sim().variant(); });
@@ -239,19 +239,19 @@ read the property again afterwards; a view taken before must not be used.)");
                           "Counts the calls that may have invalidated field views.");
 
   c.def_property_readonly(
-      "positions", [](const py::object& s) { return vectorView(stateOf(s).fluid.position, s); },
+      "positions", [](const py::object& s) { return vectorView(stateOf(s).liquid.position, s); },
       "(N, 3) float64, m");
   c.def_property_readonly(
-      "velocities", [](const py::object& s) { return vectorView(stateOf(s).fluid.velocity, s); },
+      "velocities", [](const py::object& s) { return vectorView(stateOf(s).liquid.velocity, s); },
       "(N, 3) float64, m/s");
   c.def_property_readonly(
-      "density", [](const py::object& s) { return scalarView(stateOf(s).fluid.density, s); },
+      "density", [](const py::object& s) { return scalarView(stateOf(s).liquid.density, s); },
       "(N,) float64, kg/m^3");
   c.def_property_readonly(
-      "pressure", [](const py::object& s) { return scalarView(stateOf(s).fluid.pressure, s); },
+      "pressure", [](const py::object& s) { return scalarView(stateOf(s).liquid.pressure, s); },
       "(N,) float64, Pa");
   c.def_property_readonly(
-      "ids", [](const py::object& s) { return scalarView(stateOf(s).fluid.id, s); },
+      "ids", [](const py::object& s) { return scalarView(stateOf(s).liquid.id, s); },
       "(N,) uint32, stable particle ids");
   c.def(
       "energy",
@@ -312,7 +312,7 @@ read the property again afterwards; a view taken before must not be used.)");
       "field_names",
       [](const py::object& s) {
         std::vector<std::string> names;
-        FluidParticles::forEachColumn(stateOf(s).fluid, [&](const FieldInfo& info, const auto&) {
+        LiquidParticles::forEachColumn(stateOf(s).liquid, [&](const FieldInfo& info, const auto&) {
           names.emplace_back(info.name);
         });
         return names;
@@ -322,10 +322,10 @@ read the property again afterwards; a view taken before must not be used.)");
       "field",
       [](const py::object& s, const std::string& name) {
         py::object out = py::none();
-        FluidParticles::forEachColumn(stateOf(s).fluid,
-                                      [&](const FieldInfo& info, const auto& column) {
-                                        if (info.name == name) out = columnView(column, s);
-                                      });
+        LiquidParticles::forEachColumn(stateOf(s).liquid,
+                                       [&](const FieldInfo& info, const auto& column) {
+                                         if (info.name == name) out = columnView(column, s);
+                                       });
         if (out.is_none()) throw py::key_error("no liquid field '" + name + "'");
         return out;
       },

@@ -251,7 +251,7 @@ Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double 
   c.time = s.time;
   c.dt = s.dt;
   c.stats = s.stats;
-  FluidParticles::forEachColumn(s.fluid, [&](const FieldInfo& info, const auto& column) {
+  LiquidParticles::forEachColumn(s.liquid, [&](const FieldInfo& info, const auto& column) {
     if (info.has(kInCheckpoint)) c.liquid.push_back({std::string(info.name), column});
   });
   c.boundary_position = s.boundary.position;
@@ -328,7 +328,7 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
   // The liquid fields and the group names are checked first; an element group checks its own
   // columns as it restores them.
   std::size_t declared = 0;
-  FluidParticles::forEachColumn(state.fluid, [&](const FieldInfo& info, const auto& column) {
+  LiquidParticles::forEachColumn(state.liquid, [&](const FieldInfo& info, const auto& column) {
     using T = typename std::remove_cvref_t<decltype(column)>::value_type;
     if (!info.has(kInCheckpoint)) return;
     ++declared;
@@ -362,7 +362,7 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
   next.dt = c.dt;
   next.stats = c.stats;
   const std::size_t n = c.liquid.empty() ? 0 : rowsOf(c.liquid.front().values);
-  FluidParticles::forEachColumn(next.fluid, [&](const FieldInfo& info, auto& column) {
+  LiquidParticles::forEachColumn(next.liquid, [&](const FieldInfo& info, auto& column) {
     using T = typename std::remove_cvref_t<decltype(column)>::value_type;
     if (info.has(kInCheckpoint)) {
       column = c.liquidColumn<T>(info.name);

@@ -102,9 +102,9 @@ void writeField(H5::Group& g, const FieldInfo& info, const std::vector<T>& value
 
 // The liquid's per-frame fields that ParaView shows: every floating-point one but the positions
 // (the grid's geometry).
-std::vector<XdmfAttribute> xdmfAttributesOf(const FluidParticles& fluid) {
+std::vector<XdmfAttribute> xdmfAttributesOf(const LiquidParticles& liquid) {
   std::vector<XdmfAttribute> out;
-  FluidParticles::forEachColumn(fluid, [&](const FieldInfo& info, const auto& column) {
+  LiquidParticles::forEachColumn(liquid, [&](const FieldInfo& info, const auto& column) {
     using T = typename std::remove_cvref_t<decltype(column)>::value_type;
     constexpr bool floating = std::is_same_v<T, double> || std::is_same_v<T, Vec3>;
     if (floating && info.has(kPerFrame) && info.name != liquid_field::kPosition.name)
@@ -184,7 +184,7 @@ void checkUniqueNames(const SimulationState& state, const std::vector<std::strin
       throw std::logic_error(std::string("two declarations write ") + where + " '" + *twice + "'");
   };
   std::vector<std::string> frame = {"boundary_positions", "boundary_velocities"};
-  FluidParticles::forEachColumn(state.fluid, [&](const FieldInfo& info, const auto&) {
+  LiquidParticles::forEachColumn(state.liquid, [&](const FieldInfo& info, const auto&) {
     if (info.has(kPerFrame)) frame.emplace_back(info.name);
   });
   for (const ElementGroup& g : state.fields.groups()) {
@@ -231,7 +231,7 @@ struct Hdf5Output::Impl {
       : path(p),
         file(p, mode == OutputMode::kAppend ? H5F_ACC_RDWR : H5F_ACC_TRUNC),
         xdmf(xdmfPathFor(p), p, state.boundary.size(), moving_boundary,
-             xdmfAttributesOf(state.fluid)) {}
+             xdmfAttributesOf(state.liquid)) {}
 };
 
 Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
@@ -267,7 +267,7 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
   writeScalarAttribute(root, "threads", H5::PredType::NATIVE_INT, sim.threads());
   writeScalarAttribute(root, "seed", H5::PredType::NATIVE_UINT64, sim.scene().seed);
   writeScalarAttribute(root, "initial_liquid_count", H5::PredType::NATIVE_UINT64,
-                       static_cast<std::uint64_t>(state.fluid.size()));
+                       static_cast<std::uint64_t>(state.liquid.size()));
   writeScalarAttribute(root, "boundary_count", H5::PredType::NATIVE_UINT64,
                        static_cast<std::uint64_t>(state.boundary.size()));
   // What settling the start lattice did (time.relaxation_time; 0 steps when off).
@@ -424,7 +424,7 @@ Hdf5Output::~Hdf5Output() {
 
 void Hdf5Output::writeFrame(const Simulation& sim) {
   const SimulationState& state = sim.state();
-  const FluidParticles& fl = state.fluid;
+  const LiquidParticles& fl = state.liquid;
   std::vector<std::uint32_t> order(fl.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return fl.id[a] < fl.id[b]; });
@@ -434,7 +434,7 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
   writeScalarAttribute(g, "time", H5::PredType::NATIVE_DOUBLE, state.time);
   writeScalarAttribute(g, "step", H5::PredType::NATIVE_INT64, state.step);
   // Every declared per-frame field of the liquid, rows sorted by particle id.
-  FluidParticles::forEachColumn(fl, [&](const FieldInfo& info, const auto& column) {
+  LiquidParticles::forEachColumn(fl, [&](const FieldInfo& info, const auto& column) {
     if (!info.has(kPerFrame)) return;
     std::remove_cvref_t<decltype(column)> sorted(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = column[order[k]];

@@ -21,7 +21,7 @@ StepRecord recordOf(const Simulation& sim) {
   r.column_ms = t.column_ms;
   r.total_ms = t.total_ms;
   r.stage_ms = t.stage_ms;
-  r.liquid_count = s.fluid.size();
+  r.liquid_count = s.liquid.size();
   r.max_speed = s.stats.max_speed;
   r.max_density_ratio = s.stats.max_density_ratio;
   r.dt_cfl = s.stats.dt_cfl;

@@ -57,7 +57,7 @@ void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& bounda
   }
 }
 
-void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidParticles& fluid) {
+void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, LiquidParticles& liquid) {
   const double s = sph.spacing;
   const double mass = sph.rest_density * s * s * s;
   auto count = [&](int a) {
@@ -90,7 +90,7 @@ void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidPa
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const Vec3 x{block.min.x + (i + 0.5) * s, block.min.y + (j + 0.5) * s, z[k]};
-        fluid.add(x, block.velocity, mass, rho[k], static_cast<std::uint32_t>(fluid.size()));
+        liquid.add(x, block.velocity, mass, rho[k], static_cast<std::uint32_t>(liquid.size()));
       }
 }
 
@@ -142,7 +142,7 @@ void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& 
 }
 
 void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
-                             const BoundaryParticles& boundary, FluidParticles& fluid) {
+                             const BoundaryParticles& boundary, LiquidParticles& liquid) {
   std::vector<Vec3> obstacle_points;
   for (std::size_t b = 0; b < boundary.size(); ++b)
     if (boundary.body[b] != 0) obstacle_points.push_back(boundary.position[b]);
@@ -153,18 +153,18 @@ void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<Obstacl
   NeighbourSearch grid(scene.domain.min, scene.domain.max, clearance);
   grid.build(obstacle_points);
   NeighbourLists near;
-  grid.query(fluid.position, near);
-  std::vector<std::uint8_t> remove(fluid.size(), 0);
-  for (std::size_t i = 0; i < fluid.size(); ++i) remove[i] = near.of(i).empty() ? 0 : 1;
+  grid.query(liquid.position, near);
+  std::vector<std::uint8_t> remove(liquid.size(), 0);
+  for (std::size_t i = 0; i < liquid.size(); ++i) remove[i] = near.of(i).empty() ? 0 : 1;
   for (const ObstacleGeometry& g : bodies)
-    for (std::size_t i = 0; i < fluid.size(); ++i)
-      if (!remove[i] && g.contains(fluid.position[i])) remove[i] = 1;
-  fluid.removeIf(remove);
+    for (std::size_t i = 0; i < liquid.size(); ++i)
+      if (!remove[i] && g.contains(liquid.position[i])) remove[i] = 1;
+  liquid.removeIf(remove);
   // Ids stay 0..N-1 in lattice order, so frames of different scenes line up.
-  for (std::size_t i = 0; i < fluid.size(); ++i) fluid.id[i] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < liquid.size(); ++i) liquid.id[i] = static_cast<std::uint32_t>(i);
 }
 
-ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid) {
+ChannelFlow makeChannel(const SceneConfig& scene, const LiquidParticles& liquid) {
   const ChannelConfig& cc = *scene.channel;
   const double s = scene.sph.spacing;
   ChannelFlow c;
@@ -173,9 +173,9 @@ ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid) {
   c.buffer_length = cc.buffer_length;
   c.outflow_x = cc.outflow_x;
   c.newest_layer_x = c.inflow_x + 0.5 * s;
-  c.next_id = static_cast<std::uint32_t>(fluid.size());
+  c.next_id = static_cast<std::uint32_t>(liquid.size());
   // One layer of a hydrostatic block across the inflow section gives the injected lattice.
-  FluidParticles layer;
+  LiquidParticles layer;
   LiquidBlock section{{scene.tank.min.x, scene.tank.min.y, scene.tank.min.z},
                       {scene.tank.min.x + s, scene.tank.max.y, scene.tank.min.z + cc.depth},
                       {cc.speed, 0.0, 0.0},
@@ -240,13 +240,13 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
     state->tank_interior.min[a] = scene.tank.open[2 * a] ? -kOpen : scene.tank.min[a];
     state->tank_interior.max[a] = scene.tank.open[2 * a + 1] ? kOpen : scene.tank.max[a];
   }
-  for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->fluid);
+  for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->liquid);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
-  removeLiquidAtObstacles(scene, *geometry, state->boundary, state->fluid);
+  removeLiquidAtObstacles(scene, *geometry, state->boundary, state->liquid);
   resolveSheddingParameters(wake_state.parameters, state->boundary);
   wake_state.next_emission_time = 1.0 / wake_state.parameters.emission_frequency;
-  if (scene.channel) state->channel = makeChannel(scene, state->fluid);
+  if (scene.channel) state->channel = makeChannel(scene, state->liquid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);
   computeBoundaryVolumes(*state);

@@ -18,8 +18,8 @@ std::vector<double> wallAxisCoordinates(double lo, double hi, double spacing, in
 // Appends the tank's wall particles (body 0) to `boundary`.
 void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& boundary);
 
-// Appends a block's liquid particles with mass rho0 s^3; ids continue from fluid.size().
-void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, FluidParticles& fluid);
+// Appends a block's liquid particles with mass rho0 s^3; ids continue from liquid.size().
+void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, LiquidParticles& liquid);
 
 // What the runner keeps of an obstacle to count liquid particles inside it each frame.
 struct ObstacleGeometry {
@@ -47,9 +47,9 @@ void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& 
 // Removes liquid inside obstacles (`bodies`, at t = 0) or within 3/4 spacing of their boundary
 // particles; renumbers the ids 0..N-1.
 void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
-                             const BoundaryParticles& boundary, FluidParticles& fluid);
+                             const BoundaryParticles& boundary, LiquidParticles& liquid);
 // Inflow lattice and bookkeeping of an open channel.
-ChannelFlow makeChannel(const SceneConfig& scene, const FluidParticles& fluid);
+ChannelFlow makeChannel(const SceneConfig& scene, const LiquidParticles& liquid);
 
 // The initial state: tank walls, liquid blocks, obstacles (sampled with CGAL), channel.
 // Obstacle geometry for inside-counting goes to `geometry` when it is not null.

@@ -38,7 +38,7 @@ void Simulation::step() {
 }
 
 std::size_t Simulation::liquidInsideObstacles() const {
-  const FluidParticles& f = state_->fluid;
+  const LiquidParticles& f = state_->liquid;
   std::size_t inside = 0;
   for (const ObstacleGeometry& g : obstacles_) {
     // Test in the obstacle's own frame at t = 0: move the particle back instead of the mesh.

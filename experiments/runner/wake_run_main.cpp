@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "wake-run: scene %s, variant %s, %zu liquid + %zu boundary particles, %d threads -> %s\n",
-          scene.name.c_str(), sim->variant().c_str(), sim->state().fluid.size(),
+          scene.name.c_str(), sim->variant().c_str(), sim->state().liquid.size(),
           sim->state().boundary.size(), sim->threads(), out_path.c_str());
     const wake::RunResult r = wake::runSimulation(*sim, out, limits, &g_stop_requested);
     if (!opt.quiet || r.status != wake::RunStatus::kCompleted)

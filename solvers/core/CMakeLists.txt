@@ -2,7 +2,7 @@ add_library(wake_core STATIC
   neighbour_search.cpp
   morton.cpp
   pipeline.cpp
-  fluid_particles.cpp
+  liquid_particles.cpp
   particle_fields.cpp
   field_table.cpp
   smoothing_kernel.cpp

@@ -1,5 +1,5 @@
 // Boundary (solid) particles of walls and obstacles, Akinci et al. 2012, as a structure of
-// arrays. Index b is one boundary particle; obstacle[b] names the rigid body it belongs to.
+// arrays. Index b is one boundary particle; body[b] names the rigid body it belongs to.
 #pragma once
 
 #include <cstdint>

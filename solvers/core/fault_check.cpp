@@ -11,7 +11,7 @@ namespace wake {
 namespace {
 
 // Why particle i is faulty, or nullptr when it is fine.
-const char* faultOf(const FluidParticles& f, std::size_t i, const Domain& domain,
+const char* faultOf(const LiquidParticles& f, std::size_t i, const Domain& domain,
                     double max_density, double max_speed2) {
   if (!isFinite(f.position[i]) || !isFinite(f.velocity[i]))
     return "non-finite position or velocity";
@@ -26,7 +26,7 @@ const char* faultOf(const FluidParticles& f, std::size_t i, const Domain& domain
 }  // namespace
 
 void checkForFaults(const SimulationState& state, const FaultLimits& limits) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const double max_density = limits.max_density_ratio * state.sph.rest_density;
   const double max_speed = limits.max_speed > 0.0 ? limits.max_speed : state.sph.speed_of_sound;
   const double max_speed2 = max_speed * max_speed;

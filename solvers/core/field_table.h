@@ -1,5 +1,5 @@
 // What a variant's stages write besides the liquid's per-particle fields (those are declared on
-// FluidParticles, core/particle_fields.h): per-step counters (one column each in the output's
+// LiquidParticles, core/particle_fields.h): per-step counters (one column each in the output's
 // step table) and per-frame element groups (e.g. the filaments: a subgroup of every frame, with
 // rows of their own). The variant's pipeline factory declares them on SimulationState::fields
 // when it builds the pipeline; the HDF5 writer, the checkpoint and the Python binding loop over

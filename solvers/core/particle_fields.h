@@ -1,6 +1,6 @@
 // Per-particle fields that a stage adds to the liquid (the wake's u', the micropolar model's
 // micro-rotation, a new variant's own field): declared by the stage with a typed key, stored as
-// one column beside FluidParticles' SPH fields, and kept in step with them by add, permute and
+// one column beside LiquidParticles' SPH fields, and kept in step with them by add, permute and
 // removeIf. Only declared fields exist, so a variant pays for no field it does not use.
 //
 // A key is a constant in the owning stage's header:

@@ -14,7 +14,7 @@
 #include "core/channel_flow.h"
 #include "core/fault_check.h"
 #include "core/field_table.h"
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
 #include "core/prescribed_path.h"
@@ -60,7 +60,7 @@ struct SimulationState {
         time_step(dt_params),
         kernel(sph_params.support_radius, sph_params.kernel_shape),
         domain(box),
-        fluid_grid(grid_box.min, grid_box.max, sph_params.support_radius),
+        liquid_grid(grid_box.min, grid_box.max, sph_params.support_radius),
         boundary_grid(grid_box.min, grid_box.max, sph_params.support_radius) {}
 
   SphParameters sph;
@@ -69,20 +69,20 @@ struct SimulationState {
   SmoothingKernel kernel;
   Domain domain;
   // The tank's inner faces (m); an open face (inflow, outflow, the top) lies at infinity. Filament
-  // vertices are kept inside it (wake/solid_constraint.h). Default: no walls.
+  // nodes are kept inside it (wake/solid_constraint.h). Default: no walls.
   Domain tank_interior{
       {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
        -std::numeric_limits<double>::infinity()},
       {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
        std::numeric_limits<double>::infinity()}};
 
-  FluidParticles fluid;
+  LiquidParticles liquid;
   BoundaryParticles boundary;
 
-  NeighbourSearch fluid_grid;             // over fluid positions, rebuilt every step
+  NeighbourSearch liquid_grid;            // over liquid positions, rebuilt every step
   NeighbourSearch boundary_grid;          // over boundary positions, rebuilt only when they move
-  NeighbourLists fluid_neighbours;        // fluid -> fluid, self included
-  NeighbourLists boundary_neighbours;     // fluid -> boundary
+  NeighbourLists liquid_neighbours;       // liquid -> liquid, self included
+  NeighbourLists boundary_neighbours;     // liquid -> boundary
   bool boundary_moved = true;             // set by obstacle motion; forces grid and volume rebuild
   std::vector<MovingBody> moving_bodies;  // empty: every boundary particle is static
   std::optional<ChannelFlow> channel;     // open-channel inflow/outflow, if the scene has one

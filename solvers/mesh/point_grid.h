@@ -1,5 +1,5 @@
 // Fixed-radius neighbour queries over a static point set, for the samplers in this folder
-// (the fluid uses core/neighbour_search). Points are bucketed in cubic cells whose keys are kept
+// (the liquid uses core/neighbour_search). Points are bucketed in cubic cells whose keys are kept
 // sorted, so memory is O(N) however sparse a surface sample is in its bounding box.
 #pragma once
 

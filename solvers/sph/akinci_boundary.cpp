@@ -39,7 +39,7 @@ void updateBoundaryNeighbours(SimulationState& state) {
       computeVolumesOf(state, body.first, body.count);
     state.boundary_moved = false;
   }
-  state.boundary_grid.query(state.fluid.position, state.boundary_neighbours);
+  state.boundary_grid.query(state.liquid.position, state.boundary_neighbours);
 }
 
 }  // namespace wake

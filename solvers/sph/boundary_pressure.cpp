@@ -45,7 +45,7 @@ void computeBoundaryFillScales(SimulationState& state,
 }
 
 void computeBoundaryPressure(SimulationState& state) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   BoundaryParticles& b = state.boundary;
   const NeighbourLists& lists = state.boundary_neighbours;
   const SmoothingKernel& W = state.kernel;

@@ -6,7 +6,7 @@ namespace wake {
 
 void driveChannelBuffers(SimulationState& state) {
   const ChannelFlow& c = *state.channel;
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const double inflow_end = c.inflow_x + c.buffer_length;
   const double outflow_start = c.outflow_x - c.buffer_length;
   const Vec3 v0{c.speed, 0.0, 0.0};
@@ -22,7 +22,7 @@ void driveChannelBuffers(SimulationState& state) {
 
 void exchangeChannelLiquid(SimulationState& state) {
   ChannelFlow& c = *state.channel;
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const double s = state.sph.spacing;
   const double mass = state.sph.rest_density * s * s * s;
   c.newest_layer_x += c.speed * state.dt;

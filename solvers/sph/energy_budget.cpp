@@ -19,7 +19,7 @@ double taitInternalEnergy(double density, const SphParameters& params, bool clam
 }
 
 EnergyBudget energyBudget(const SimulationState& state) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const BoundaryParticles& b = state.boundary;
   EnergyBudget e;
   for (std::size_t i = 0; i < f.size(); ++i) {

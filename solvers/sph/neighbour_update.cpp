@@ -4,13 +4,13 @@
 
 namespace wake {
 
-void updateFluidNeighbours(SimulationState& state) {
-  state.fluid_grid.build(state.fluid.position);
+void updateLiquidNeighbours(SimulationState& state) {
+  state.liquid_grid.build(state.liquid.position);
   if (state.resort_interval > 0 && state.step % state.resort_interval == 0) {
-    state.fluid.permute(state.fluid_grid.zOrder());
-    state.fluid_grid.adoptZOrder();
+    state.liquid.permute(state.liquid_grid.zOrder());
+    state.liquid_grid.adoptZOrder();
   }
-  state.fluid_grid.query(state.fluid.position, state.fluid_neighbours);
+  state.liquid_grid.query(state.liquid.position, state.liquid_neighbours);
 }
 
 }  // namespace wake

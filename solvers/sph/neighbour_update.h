@@ -5,6 +5,6 @@
 namespace wake {
 struct SimulationState;
 
-void updateFluidNeighbours(SimulationState& state);
+void updateLiquidNeighbours(SimulationState& state);
 
 }  // namespace wake

@@ -52,7 +52,7 @@ void sumForces(const SimulationState& state, const PairFields<V, T>& in, const T
   const SmoothingKernel& W = state.kernel;
   const T eps_h2 = T(eps_h2_d), visc_fluid = T(visc_fluid_d);
   constexpr bool kDouble = std::is_same_v<T, double>;
-  const auto n = static_cast<std::ptrdiff_t>(state.fluid.size());
+  const auto n = static_cast<std::ptrdiff_t>(state.liquid.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const ParticleTerms t = terms(i);
@@ -63,7 +63,7 @@ void sumForces(const SimulationState& state, const PairFields<V, T>& in, const T
     if constexpr (kDouble) a = t.a0;
     // Each pair term is brought onto one denominator, den_W (rho_i + rho_j)(r^2 + 0.01 h^2), so a
     // pair costs one division instead of three; this reassociates the sums at round-off level.
-    for (std::uint32_t j : state.fluid_neighbours.of(i)) {
+    for (std::uint32_t j : state.liquid_neighbours.of(i)) {
       const V xij = xi - in.x[j];
       const T r2 = squaredNorm(xij);
       const auto dW = W.derivativeOverRFraction(std::sqrt(r2));
@@ -93,7 +93,7 @@ void sumForces(const SimulationState& state, const PairFields<V, T>& in, const T
 }  // namespace
 
 void computePressureViscosityForces(SimulationState& state) {
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const BoundaryParticles& b = state.boundary;
   const SmoothingKernel& W = state.kernel;
   const SphParameters& prm = state.sph;

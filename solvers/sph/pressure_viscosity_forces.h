@@ -18,7 +18,7 @@
 //   -grad p_ref / rho_i): the same continuous force, with the hydrostatic background out of the
 //   pair sums (core/sph_parameters.h).
 // h is the kernel's support radius here (the scene's alpha values are tuned for it).
-// Writes state.fluid.acceleration (overwrites).
+// Writes state.liquid.acceleration (overwrites).
 #pragma once
 
 namespace wake {

@@ -24,7 +24,7 @@ StartRelaxationReport relaxStart(SimulationState& state, const Pipeline& forces,
                                  double damping) {
   StartRelaxationReport report;
   if (!(duration > 0.0)) return report;
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   // Initial velocities by id: the neighbour search re-sorts the arrays.
   std::uint32_t max_id = 0;

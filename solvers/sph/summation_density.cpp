@@ -14,13 +14,13 @@ template <class V, class T>
 void sumDensity(const SimulationState& state, const V* x, const T* mass, const V* xb, const T* psi,
                 double excess, std::vector<double>& density) {
   const SmoothingKernel& W = state.kernel;
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const V xi = x[i];
     T rho = 0;
-    for (std::uint32_t j : state.fluid_neighbours.of(i)) rho += mass[j] * W.value(norm(xi - x[j]));
+    for (std::uint32_t j : state.liquid_neighbours.of(i)) rho += mass[j] * W.value(norm(xi - x[j]));
     for (std::uint32_t k : state.boundary_neighbours.of(i))
       rho += psi[k] * W.value(norm(xi - xb[k]));
     density[i] = rho - excess * f.mass[i];
@@ -36,7 +36,7 @@ double selfDensityExcess(const SmoothingKernel& kernel, double spacing) {
 }
 
 void computeSummationDensity(SimulationState& state) {
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const BoundaryParticles& b = state.boundary;
   // The kernel the sums below use. A few hundred evaluations, against the liquid's millions.
   const double excess = selfDensityExcess(state.kernel, state.sph.spacing);

@@ -5,7 +5,7 @@
 namespace wake {
 
 void integrateSymplecticEuler(SimulationState& state) {
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const double dt = state.dt;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)

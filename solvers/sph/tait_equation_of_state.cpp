@@ -23,7 +23,7 @@ double taitPressure(double density, const SphParameters& params) {
 }
 
 void computeTaitPressure(SimulationState& state) {
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) f.pressure[i] = taitPressure(f.density[i], state.sph);

@@ -9,7 +9,7 @@
 namespace wake {
 
 void chooseTimeStep(SimulationState& state) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   double v2_max = 0.0, a2_max = 0.0, rho_max = 0.0;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static) reduction(max : v2_max, a2_max, rho_max)

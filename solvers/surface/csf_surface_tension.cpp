@@ -15,7 +15,7 @@ namespace {
 // V_j = m_j / rho_j. c itself is not needed (the surface set, the normals and the force use only
 // its gradient), so the pass evaluates only dW/dr.
 void computeColour(const SimulationState& state, SurfaceTensionField& field) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   // V_j once per particle rather than once per pair: a division less in the pair loop.
@@ -27,7 +27,7 @@ void computeColour(const SimulationState& state, SurfaceTensionField& field) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double xi = position[i].x, yi = position[i].y, zi = position[i].z;
-    const std::span<const std::uint32_t> near = state.fluid_neighbours.of(i);
+    const std::span<const std::uint32_t> near = state.liquid_neighbours.of(i);
     const std::uint32_t* idx = near.data();
     const std::size_t count = near.size();
     double gx = 0.0, gy = 0.0, gz = 0.0;
@@ -52,7 +52,7 @@ void computeColour(const SimulationState& state, SurfaceTensionField& field) {
 
 void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionParameters& params,
                             SurfaceTensionField& field) {
-  const std::size_t n = state.fluid.size();
+  const std::size_t n = state.liquid.size();
   field.resize(n);
   computeColour(state, field);
   const double h = state.kernel.supportRadius();
@@ -78,7 +78,7 @@ void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionPa
 
 void applySurfaceTension(SimulationState& state, double sigma, double delta_scale,
                          const SurfaceTensionField& field) {
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   const double scale = sigma * delta_scale;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)

@@ -16,7 +16,7 @@ struct SimulationState;
 // Colour c_i, its gradient, the surface set B, unit normals and kappa of every liquid particle
 // (Eqs. 11-13) into `field`. Neighbours j enter the divergence only when they are in B too: an
 // interior particle's gradient is zero or round-off and has no direction (including every j
-// with |grad c_j| > 0.01/h more than doubled kappa on a disordered ball). Needs this step's fluid
+// with |grad c_j| > 0.01/h more than doubled kappa on a disordered ball). Needs this step's liquid
 // neighbour lists (self included) and densities.
 void computeSurfaceGeometry(const SimulationState& state, const SurfaceTensionParameters& params,
                             SurfaceTensionField& field);

@@ -15,7 +15,7 @@ template <bool kTangential>
 void divergenceRatio(const SimulationState& state, std::span<const Vec3> field,
                      std::span<const std::uint8_t> include, std::span<const double> volume,
                      std::span<double> out) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const bool all = include.empty();
   const double dims = kTangential ? 2.0 : 3.0;
@@ -33,7 +33,7 @@ void divergenceRatio(const SimulationState& state, std::span<const Vec3> field,
     }
     const double xi = f.position[i].x, yi = f.position[i].y, zi = f.position[i].z;
     const double fx = field[i].x, fy = field[i].y, fz = field[i].z;
-    const std::span<const std::uint32_t> near = state.fluid_neighbours.of(i);
+    const std::span<const std::uint32_t> near = state.liquid_neighbours.of(i);
     const std::uint32_t* idx = near.data();
     const std::size_t count = near.size();
     double num = 0.0, den = 0.0;

@@ -1,7 +1,7 @@
 // Normalised SPH divergence (paper Eq. 13 with the sign of Adami et al. 2010, Eq. 20):
 //   div f_i = d sum_j (f_i - f_j) . gradW_ij V_j / sum_j (x_i - x_j) . gradW_ij V_j,
-// V_j = m_j / rho_j (given per particle in `volume`, m^3), over the fluid neighbours j of i
-// (state.fluid_neighbours) with include[j].
+// V_j = m_j / rho_j (given per particle in `volume`, m^3), over the liquid neighbours j of i
+// (state.liquid_neighbours) with include[j].
 // Both sums are negative for a diverging field, so a linear field f = x gives d = 3 exactly,
 // interior or not; the paper's positive |x_ij| |gradW_ij| denominator would flip the sign.
 #pragma once

@@ -1,4 +1,4 @@
-// Per-particle results of the CSF surface tension stage for the step it last ran, in the fluid
+// Per-particle results of the CSF surface tension stage for the step it last ran, in the liquid
 // slot order of that step (slots are re-ordered by the periodic Z-order re-sort). Owned by the
 // stage and exposed for diagnostics and tests. Every array has one entry per liquid particle.
 #pragma once

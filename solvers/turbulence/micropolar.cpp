@@ -40,7 +40,7 @@ void checkParameters(const MicropolarParameters& p) {
 }  // namespace
 
 void computeMicropolarCurls(const SimulationState& state, MicropolarField& field) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
@@ -64,7 +64,7 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
     Vec3 lap{};
     double diagonal = 0.0;
     int within = 0;
-    for (const std::uint32_t j : state.fluid_neighbours.of(i)) {
+    for (const std::uint32_t j : state.liquid_neighbours.of(i)) {
       const Vec3 xji = f.position[j] - xi;
       const double r2 = squaredNorm(xji);
       if (j == static_cast<std::uint32_t>(i) || !(r2 < h * h)) continue;
@@ -94,7 +94,7 @@ void computeMicropolarCurls(const SimulationState& state, MicropolarField& field
 
 double microRotationLaplacian(const SimulationState& state, std::span<const Vec3> omega,
                               std::vector<Vec3>& out) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
@@ -107,7 +107,7 @@ double microRotationLaplacian(const SimulationState& state, std::span<const Vec3
     const Vec3 xi = f.position[i], wi = omega[i];
     Vec3 lap{};
     double diagonal = 0.0;
-    for (const std::uint32_t j : state.fluid_neighbours.of(i)) {
+    for (const std::uint32_t j : state.liquid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       const double r2 = squaredNorm(xij);
       if (!(r2 < h * h)) continue;
@@ -127,7 +127,7 @@ void advanceMicroRotation(SimulationState& state, const MicropolarParameters& pa
   checkParameters(params);
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::invalid_argument("advanceMicroRotation: dt must be finite and > 0");
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   if (field.velocity_curl.size() != f.size() || field.rotation_laplacian.size() != f.size())
     throw std::invalid_argument("advanceMicroRotation: curls of another particle count");
   const double rate = params.coupling_viscosity * params.inverse_microinertia;  // nu_t / Theta
@@ -157,7 +157,7 @@ std::pair<Stage, Stage> makeMicropolarStages(const MicropolarParameters& params,
   Stage coupling{"micropolar coupling", TimingColumn::kTurbulentWakeSynthesis,
                  [params, field](SimulationState& state) {
                    computeMicropolarCurls(state, *field);
-                   FluidParticles& f = state.fluid;
+                   LiquidParticles& f = state.liquid;
                    const auto n = static_cast<std::ptrdiff_t>(f.size());
                    field->acceleration.resize(f.size());
 #pragma omp parallel for schedule(static)

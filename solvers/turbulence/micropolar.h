@@ -40,7 +40,7 @@
 namespace wake {
 
 // omega per liquid particle: written into every frame (`micro_rotation`, rad/s) and checkpointed.
-// The variant's pipeline declares it (state.fluid.declare) so that frame 0 already has it.
+// The variant's pipeline declares it (state.liquid.declare) so that frame 0 already has it.
 inline constexpr ParticleField<Vec3> kMicroRotation{
     {"micro_rotation", "rad/s", "micro-rotation omega of the micropolar model (Bender et al. 2017)",
      kPerFrame | kInCheckpoint}};
@@ -58,7 +58,7 @@ struct MicropolarField {
 };
 
 // curl(v), curl(omega) and lap(omega) of every liquid particle, in one pass over the neighbours
-// (resizes the field's vectors). Needs this step's fluid neighbour lists and densities.
+// (resizes the field's vectors). Needs this step's liquid neighbour lists and densities.
 void computeMicropolarCurls(const SimulationState& state, MicropolarField& field);
 
 // lap(omega)_i of every liquid particle for the given omega (one per liquid particle, rad/s)
@@ -74,7 +74,7 @@ void advanceMicroRotation(SimulationState& state, const MicropolarParameters& pa
                           MicropolarField& field, double dt);
 
 // The two stages (Table 1's turbulent wake synthesis column): "micropolar coupling" (curls, then
-// fluid.acceleration += nu_t curl(omega); after the SPH forces, before the time step so that the
+// liquid.acceleration += nu_t curl(omega); after the SPH forces, before the time step so that the
 // force bound sees it) and "micro-rotation update" (after the time step is chosen, before
 // integration: advanceMicroRotation with state.dt). `field` (created when null) keeps the last
 // evaluation for diagnostics.

@@ -10,7 +10,7 @@
 namespace wake {
 
 void computeVorticity(const SimulationState& state, std::vector<Vec3>& vorticity) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const auto n = static_cast<std::ptrdiff_t>(f.size());
   vorticity.resize(f.size());
@@ -18,7 +18,7 @@ void computeVorticity(const SimulationState& state, std::vector<Vec3>& vorticity
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = f.position[i], vi = f.velocity[i];
     Vec3 w{};
-    for (const std::uint32_t j : state.fluid_neighbours.of(i)) {
+    for (const std::uint32_t j : state.liquid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       const Vec3 grad = xij * (W.derivativeOverR(norm(xij)) * f.mass[j] / f.density[j]);
       w += cross(grad, f.velocity[j] - vi);
@@ -31,7 +31,7 @@ void computeConfinement(const SimulationState& state, double epsilon,
                         VorticityConfinementField& field) {
   if (!(epsilon >= 0.0) || !std::isfinite(epsilon))
     throw std::invalid_argument("computeConfinement: epsilon must be finite and >= 0");
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const SmoothingKernel& W = state.kernel;
   const double h = W.supportRadius();
   const auto n = static_cast<std::ptrdiff_t>(f.size());
@@ -47,7 +47,7 @@ void computeConfinement(const SimulationState& state, double epsilon,
     if (!(wi > 0.0)) continue;
     const Vec3 xi = f.position[i];
     Vec3 eta{};
-    for (const std::uint32_t j : state.fluid_neighbours.of(i)) {
+    for (const std::uint32_t j : state.liquid_neighbours.of(i)) {
       const Vec3 xij = xi - f.position[j];
       eta += xij * (W.derivativeOverR(norm(xij)) * f.mass[j] / f.density[j] * (magnitude[j] - wi));
     }
@@ -64,7 +64,7 @@ Stage makeVorticityConfinementStage(const VorticityConfinementParameters& params
           [params, field](SimulationState& state) {
             computeVorticity(state, field->vorticity);
             computeConfinement(state, params.epsilon, *field);
-            FluidParticles& f = state.fluid;
+            LiquidParticles& f = state.liquid;
             const auto n = static_cast<std::ptrdiff_t>(f.size());
 #pragma omp parallel for schedule(static)
             for (std::ptrdiff_t i = 0; i < n; ++i) f.acceleration[i] += field->acceleration[i];

@@ -33,7 +33,7 @@ struct VorticityConfinementField {
   std::vector<Vec3> acceleration;  // the confinement's own a_i, m/s^2
 };
 
-// omega_i of every liquid particle into `vorticity` (resized). Needs this step's fluid
+// omega_i of every liquid particle into `vorticity` (resized). Needs this step's liquid
 // neighbour lists and densities.
 void computeVorticity(const SimulationState& state, std::vector<Vec3>& vorticity);
 
@@ -43,7 +43,7 @@ void computeConfinement(const SimulationState& state, double epsilon,
                         VorticityConfinementField& field);
 
 // The pipeline stage (Table 1's turbulent wake synthesis column): computeVorticity,
-// computeConfinement, then fluid.acceleration += field.acceleration. After the SPH forces and
+// computeConfinement, then liquid.acceleration += field.acceleration. After the SPH forces and
 // before integration. `field` (created when null) keeps the last evaluation for diagnostics.
 Stage makeVorticityConfinementStage(const VorticityConfinementParameters& params,
                                     std::shared_ptr<VorticityConfinementField> field = nullptr);

@@ -17,7 +17,7 @@ Pipeline makeMicropolarPipeline(SimulationState& state) {
     appendSphIntegrationStages(p, state);
     return p;
   }
-  state.fluid.declare(kMicroRotation);  // before the first frame, so that frame 0 has it
+  state.liquid.declare(kMicroRotation);  // before the first frame, so that frame 0 has it
   auto [coupling, update] = makeMicropolarStages(params);
   p.append(std::move(coupling));
   std::vector<Stage> after_time_step;

@@ -22,7 +22,7 @@ void appendSphForceStages(Pipeline& p, const SimulationState& state) {
 }
 
 void appendSphDensityAndForceStages(Pipeline& p, const SimulationState& state) {
-  p.append({"neighbour search", TimingColumn::kSphSolver, updateFluidNeighbours});
+  p.append({"neighbour search", TimingColumn::kSphSolver, updateLiquidNeighbours});
   p.append(
       {"boundary neighbourhoods", TimingColumn::kCollisionDetection, updateBoundaryNeighbours});
   p.append({"density", TimingColumn::kSphSolver, computeSummationDensity});

@@ -18,11 +18,11 @@ namespace {
 // another radius than the liquid grid's. The caller vouches that they are current.
 bool transposeBoundaryLists(const SimulationState& state, std::span<const std::uint32_t> obstacle,
                             NeighbourLists& out) {
-  const FluidParticles& f = state.fluid;
+  const LiquidParticles& f = state.liquid;
   const BoundaryParticles& b = state.boundary;
   const NeighbourLists& lists = state.boundary_neighbours;
   if (lists.queryCount() != f.size() || lists.queryCount() == 0 ||
-      state.boundary_grid.radius() != state.fluid_grid.radius())
+      state.boundary_grid.radius() != state.liquid_grid.radius())
     return false;
   if (obstacle.empty()) {
     out.offsets.assign(1, 0);
@@ -39,7 +39,7 @@ bool transposeBoundaryLists(const SimulationState& state, std::span<const std::u
       hi[a] = std::max(hi[a], x[a]);
     }
   }
-  const double r = state.fluid_grid.radius();
+  const double r = state.liquid_grid.radius();
   const auto near = [&](const Vec3& x) {
     for (int a = 0; a < 3; ++a)
       if (x[a] < lo[a] - r || x[a] > hi[a] + r) return false;
@@ -66,8 +66,8 @@ bool transposeBoundaryLists(const SimulationState& state, std::span<const std::u
 void detectSeparation(const SimulationState& state, double critical_reynolds, SeparationResult& out,
                       bool boundary_lists_current) {
   const BoundaryParticles& b = state.boundary;
-  const FluidParticles& f = state.fluid;
-  if (state.fluid_grid.pointCount() != f.size())
+  const LiquidParticles& f = state.liquid;
+  if (state.liquid_grid.pointCount() != f.size())
     throw std::logic_error("detectSeparation: the liquid grid is not built over this liquid");
   const std::size_t nb = b.size();
   out.reynolds.assign(nb, 0.0);
@@ -82,7 +82,7 @@ void detectSeparation(const SimulationState& state, double critical_reynolds, Se
   if (!boundary_lists_current || !transposeBoundaryLists(state, obstacle, out.neighbours)) {
     std::vector<Vec3> queries;
     for (const std::uint32_t k : obstacle) queries.push_back(b.position[k]);
-    state.fluid_grid.query(queries, out.neighbours);
+    state.liquid_grid.query(queries, out.neighbours);
   }
 
   const double mu = state.sph.dynamic_viscosity;

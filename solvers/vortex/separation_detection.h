@@ -25,7 +25,7 @@ struct SeparationResult {
   NeighbourLists neighbours;                 // work space: obstacle particle -> liquid within h
 };
 
-// Fills `out` for the current state. Needs state.fluid_grid built over the current liquid
+// Fills `out` for the current state. Needs state.liquid_grid built over the current liquid
 // positions (true between the "neighbour search" stage and integration); throws
 // std::logic_error when the grid's point count differs from the liquid count.
 // boundary_lists_current: the caller guarantees that state.boundary_neighbours was found for the

@@ -18,7 +18,7 @@
 #include <optional>
 #include <span>
 
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 #include "core/neighbour_search.h"
 #include "core/smoothing_kernel.h"
 #include "core/vec3.h"
@@ -52,17 +52,17 @@ inline std::optional<Mat3> renormalisationInverse(const Mat3& l) {
   return inverse;
 }
 
-// points: M query positions (m). fluid: the liquid (position m, velocity m/s, mass kg, density
-// kg/m^3 > 0). fluid_grid: built by the caller over fluid.position (NeighbourSearch::build, or
+// points: M query positions (m). liquid: the liquid (position m, velocity m/s, mass kg, density
+// kg/m^3 > 0). liquid_grid: built by the caller over liquid.position (NeighbourSearch::build, or
 // adoptZOrder after a re-sort) with radius >= kernel.supportRadius(). out: M matrices (1/s),
 // out[k](a, b) = d u_a / d x_b at points[k]; overwritten. Deterministic for any thread count.
 // Throws std::invalid_argument if out.size() != points.size(), the grid was built over a
-// different number of points than fluid.size(), or the grid radius is smaller than h.
-// subtract: empty, or one velocity per liquid particle (m/s) taken off fluid.velocity first; the
+// different number of points than liquid.size(), or the grid radius is smaller than h.
+// subtract: empty, or one velocity per liquid particle (m/s) taken off liquid.velocity first; the
 // vortex particle stage passes the kInducedVelocity field so that vortex particles are not
 // stretched by their own induced field (that feedback blew the paper-size bunny up within 1.3 s).
-void sphVelocityGradient(std::span<const Vec3> points, const FluidParticles& fluid,
-                         const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
+void sphVelocityGradient(std::span<const Vec3> points, const LiquidParticles& liquid,
+                         const NeighbourSearch& liquid_grid, const SmoothingKernel& kernel,
                          std::span<Mat3> out, std::span<const Vec3> subtract = {});
 
 }  // namespace wake

@@ -118,7 +118,7 @@ std::size_t emitShedFilaments(const SimulationState& state, const SeparationResu
     std::vector<Vec3> section;
     for (const std::uint32_t k : sectionParticles(b, at, e, w.section_half_width))
       section.push_back(b.position[k]);
-    const double beta = sectionSurfaceHeight(section, state.fluid, state.fluid_grid, scratch);
+    const double beta = sectionSurfaceHeight(section, state.liquid, state.liquid_grid, scratch);
     double floor = state.tank_interior.min.z;
     if (!std::isfinite(floor)) {
       floor = std::numeric_limits<double>::infinity();

@@ -42,12 +42,12 @@ ShedVortex shedVortexAt(const SimulationState& state, const SeparationResult& se
     return physicalShedVortex(n, separation.mean_relative_velocity[s], w.emission_frequency);
   // Eq. 6 needs j, the liquid particle nearest to s.
   const Vec3 xs = state.boundary.position[s];
-  state.fluid_grid.query(std::span<const Vec3>(&xs, 1), scratch);
+  state.liquid_grid.query(std::span<const Vec3>(&xs, 1), scratch);
   double best = std::numeric_limits<double>::infinity();
   std::uint32_t j = 0;
   for (const std::uint32_t k : scratch.indices)
-    if (squaredNorm(state.fluid.position[k] - xs) < best) {
-      best = squaredNorm(state.fluid.position[k] - xs);
+    if (squaredNorm(state.liquid.position[k] - xs) < best) {
+      best = squaredNorm(state.liquid.position[k] - xs);
       j = k;
     }
   if (scratch.indices.empty()) return {};
@@ -55,7 +55,7 @@ ShedVortex shedVortexAt(const SimulationState& state, const SeparationResult& se
   const double wv = state.kernel.value(d);
   if (!(wv > 0.0)) return {};
   return paperShedVortex(separation.reynolds[s], n,
-                         state.fluid.velocity[j] - state.boundary.velocity[s], d, wv,
+                         state.liquid.velocity[j] - state.boundary.velocity[s], d, wv,
                          state.boundary.volume[s], w.core_radius, w.paper_scale);
 }
 
@@ -71,7 +71,7 @@ bool sampleFilament(const SimulationState& state, const SeparationResult& separa
   std::vector<Vec3> points;
   points.reserve(section.size());
   for (const std::uint32_t k : section) points.push_back(b.position[k]);
-  const double beta = sectionSurfaceHeight(points, state.fluid, state.fluid_grid, scratch);
+  const double beta = sectionSurfaceHeight(points, state.liquid, state.liquid_grid, scratch);
   // Nodes sit vertex_offset off the wall along the horizontal part of the outward normal: the
   // shed shear layer lies in the liquid, and on the wall a node only creeps with the near-wall
   // liquid. Horizontal, because an offset along a bottom or top cap's normal would put the

@@ -24,7 +24,7 @@ std::vector<std::uint32_t> pickOnePerSlab(const SeparationResult& separation,
 // and circulation mode, and appends it to `out`. In the physical mode Gamma is multiplied by
 // circulation_share (the filament's part of its obstacle's shed circulation in this event).
 // Returns false (and adds nothing) when fewer than 3 section particles lie below beta or the
-// circulation is 0. Needs this step's fluid grid and `separation` computed on it.
+// circulation is 0. Needs this step's liquid grid and `separation` computed on it.
 bool sampleFilament(const SimulationState& state, const SeparationResult& separation,
                     std::uint32_t s, FilamentSet& out, NeighbourLists& scratch,
                     double circulation_share = 1.0);

@@ -18,11 +18,11 @@ std::vector<std::uint32_t> sectionParticles(const BoundaryParticles& boundary, s
   return out;
 }
 
-double sectionSurfaceHeight(std::span<const Vec3> section, const FluidParticles& fluid,
-                            const NeighbourSearch& fluid_grid, NeighbourLists& scratch) {
-  fluid_grid.query(section, scratch);
+double sectionSurfaceHeight(std::span<const Vec3> section, const LiquidParticles& liquid,
+                            const NeighbourSearch& liquid_grid, NeighbourLists& scratch) {
+  liquid_grid.query(section, scratch);
   double top = -std::numeric_limits<double>::infinity();
-  for (std::uint32_t j : scratch.indices) top = std::max(top, fluid.position[j].z);
+  for (std::uint32_t j : scratch.indices) top = std::max(top, liquid.position[j].z);
   return top;
 }
 

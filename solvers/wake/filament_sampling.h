@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/boundary_particles.h"
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
 #include "core/vec3.h"
@@ -26,10 +26,10 @@ std::vector<std::uint32_t> sectionParticles(const BoundaryParticles& boundary, s
                                             const Vec3& e, double d0);
 
 // Height of plane beta, m: the largest z of the liquid particles within h (the grid's radius) of
-// any of `section` (positions), or -infinity when none is wetted. `fluid_grid` must be built
-// over `fluid.position`; `scratch` is work space.
-double sectionSurfaceHeight(std::span<const Vec3> section, const FluidParticles& fluid,
-                            const NeighbourSearch& fluid_grid, NeighbourLists& scratch);
+// any of `section` (positions), or -infinity when none is wetted. `liquid_grid` must be built
+// over `liquid.position`; `scratch` is work space.
+double sectionSurfaceHeight(std::span<const Vec3> section, const LiquidParticles& liquid,
+                            const NeighbourSearch& liquid_grid, NeighbourLists& scratch);
 
 // A permutation of 0..points.size()-1 visiting `points` (m) once each around a closed polygon
 // in the plane with normal e (unit):

@@ -124,7 +124,7 @@ void synthesise(SimulationState& s, FilamentWakeWork& work) {
   if (field && ws.parameters.evaluation_spacing > 0.0)
     field = gridInterpolated(std::move(field), ws.parameters.evaluation_spacing);
   const SuperpositionResult r =
-      addInducedVelocity(s.fluid, ws.region, field, work.superposition, w.region_taper);
+      addInducedVelocity(s.liquid, ws.region, field, work.superposition, w.region_taper);
   d.liquid_in_region = r.liquid_in_region;
   d.max_induced_speed = r.max_induced_speed;
   countFilaments(s);
@@ -140,8 +140,8 @@ void advect(SimulationState& s, FilamentWakeWork& work) {
   const std::span<Vec3> nodes = fs.nodes();
   work.node_velocity.resize(nodes.size());
   work.wet.resize(nodes.size());
-  sampleLiquidVelocity(nodes, s.fluid, s.fluid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
-                       work.scratch, s.fluid.field(kInducedVelocity));
+  sampleLiquidVelocity(nodes, s.liquid, s.liquid_grid, s.kernel, s.dt, work.node_velocity, work.wet,
+                       work.scratch, s.liquid.field(kInducedVelocity));
   // The shedding mode's lines move with the full velocity: a street convects by the mutual
   // induction of its rows, not with the liquid alone.
   const bool induced =

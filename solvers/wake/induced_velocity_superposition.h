@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "core/fluid_particles.h"
 #include "core/induced_velocity.h"
+#include "core/liquid_particles.h"
 #include "core/simulation_state.h"
 #include "core/vec3.h"
 #include "wake/wake_parameters.h"
@@ -36,19 +36,19 @@ struct SuperpositionResult {
 // out of v_i (so Eq. 4 and the shed circulation see the SPH velocity alone, not their own
 // feedback); kAccumulate leaves v_i alone. Both zero the kInducedVelocity field, which must be
 // declared (std::logic_error otherwise; declareWakeOutputs declares it).
-void removeInducedVelocity(FluidParticles& fluid, WakeParameters::Superposition mode);
+void removeInducedVelocity(LiquidParticles& liquid, WakeParameters::Superposition mode);
 
 // Step 2: v_i += u'_i for the liquid inside `region`, u'_i = taperWeight(region, x_i, taper)
 // field(x_i) (none when `field` is empty: no wake element alive, no Biot-Savart work);
-// fluid.induced_velocity_i = u'_i. taper in m, 0 = cut at Cv's faces (wake_region.h).
-SuperpositionResult addInducedVelocity(FluidParticles& fluid, const Domain& region,
+// liquid.induced_velocity_i = u'_i. taper in m, 0 = cut at Cv's faces (wake_region.h).
+SuperpositionResult addInducedVelocity(LiquidParticles& liquid, const Domain& region,
                                        const InducedVelocityField& field, SuperpositionWork& work,
                                        double taper);
 
 // Between evaluations (WakeParameters::evaluation_interval): v_i += saved_i and
 // induced_velocity_i = saved_i for the liquid inside `region` (saved: last step's u', one entry
 // per particle, taken before removeInducedVelocity); 0 outside it.
-SuperpositionResult reapplyInducedVelocity(FluidParticles& fluid, const Domain& region,
+SuperpositionResult reapplyInducedVelocity(LiquidParticles& liquid, const Domain& region,
                                            std::span<const Vec3> saved);
 
 }  // namespace wake

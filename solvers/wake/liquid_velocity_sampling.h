@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
 #include "core/smoothing_kernel.h"
@@ -17,13 +17,13 @@
 namespace wake {
 
 // points, velocities: M entries each (m, m/s); wet: M flags, 1 where any liquid lies within h
-// (velocities[k] is 0 where wet[k] is 0). fluid_grid must be built over fluid.position.
+// (velocities[k] is 0 where wet[k] is 0). liquid_grid must be built over liquid.position.
 // subtract: empty, or one velocity per liquid particle taken off v_j first; the wake stages
 // pass the kInducedVelocity field, so that wake elements move with the SPH velocity and not also
 // with the u' they themselves put into the liquid (that moved a ring in still water by its own
 // field with self-induction off, and twice over with it on).
-void sampleLiquidVelocity(std::span<const Vec3> points, const FluidParticles& fluid,
-                          const NeighbourSearch& fluid_grid, const SmoothingKernel& kernel,
+void sampleLiquidVelocity(std::span<const Vec3> points, const LiquidParticles& liquid,
+                          const NeighbourSearch& liquid_grid, const SmoothingKernel& kernel,
                           double dt, std::span<Vec3> velocities, std::span<std::uint8_t> wet,
                           NeighbourLists& scratch, std::span<const Vec3> subtract = {});
 

@@ -60,7 +60,7 @@ std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& sepa
 
   std::vector<Vec3> points;
   for (const std::uint32_t p : separation.points) points.push_back(s.boundary.position[p]);
-  s.fluid_grid.query(points, scratch);
+  s.liquid_grid.query(points, scratch);
   // Liquid particle -> its vortex particle of this event: a particle nearest to several
   // separation points is shed once and carries the strength of all of them.
   std::map<std::uint32_t, std::size_t> shed;
@@ -70,12 +70,12 @@ std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& sepa
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t j = 0;
     for (const std::uint32_t k : scratch.of(q))
-      if (squaredNorm(s.fluid.position[k] - points[q]) < best) {
-        best = squaredNorm(s.fluid.position[k] - points[q]);
+      if (squaredNorm(s.liquid.position[k] - points[q]) < best) {
+        best = squaredNorm(s.liquid.position[k] - points[q]);
         j = k;
       }
     if (scratch.of(q).empty()) continue;
-    const double volume = s.fluid.mass[j] / s.fluid.density[j];
+    const double volume = s.liquid.mass[j] / s.liquid.density[j];
     Vec3 omega{};
     if (w.circulation == WakeParameters::Circulation::kPhysical) {
       const ShedVortex v = physicalShedVortex(
@@ -91,7 +91,7 @@ std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& sepa
       const double wv = s.kernel.value(d);
       if (!(wv > 0.0)) continue;
       omega = paperShedVortex(separation.reynolds[b], s.boundary.normal[b],
-                              s.fluid.velocity[j] - s.boundary.velocity[b], d, wv,
+                              s.liquid.velocity[j] - s.boundary.velocity[b], d, wv,
                               s.boundary.volume[b], w.core_radius, 1.0)
                   .vorticity *
               w.paper_scale;
@@ -99,7 +99,7 @@ std::size_t shedVortexParticles(SimulationState& s, const SeparationResult& sepa
     if (!(norm(omega) > 0.0) || !isFinite(omega)) continue;
     const auto [it, fresh] = shed.emplace(j, ws.vortex_particles.size());
     if (fresh) {
-      ws.vortex_particles.add(s.fluid.position[j], omega, volume, s.time);
+      ws.vortex_particles.add(s.liquid.position[j], omega, volume, s.time);
       ++added;
     } else {
       ws.vortex_particles.omega[it->second] += omega;
@@ -132,8 +132,8 @@ void synthesise(SimulationState& s, VortexParticleWork& work) {
     };
   if (field && ws.parameters.evaluation_spacing > 0.0)
     field = gridInterpolated(std::move(field), ws.parameters.evaluation_spacing);
-  const SuperpositionResult r =
-      addInducedVelocity(s.fluid, ws.region, field, work.superposition, ws.parameters.region_taper);
+  const SuperpositionResult r = addInducedVelocity(s.liquid, ws.region, field, work.superposition,
+                                                   ws.parameters.region_taper);
   d.liquid_in_region = r.liquid_in_region;
   d.max_induced_speed = r.max_induced_speed;
   countParticles(s);
@@ -150,10 +150,10 @@ void advect(SimulationState& s, VortexParticleWork& work) {
   work.velocity.resize(n);
   work.wet.resize(n);
   work.gradient.resize(n);
-  sampleLiquidVelocity(vp.position, s.fluid, s.fluid_grid, s.kernel, s.dt, work.velocity, work.wet,
-                       work.scratch, s.fluid.field(kInducedVelocity));
-  sphVelocityGradient(vp.position, s.fluid, s.fluid_grid, s.kernel, work.gradient,
-                      s.fluid.field(kInducedVelocity));
+  sampleLiquidVelocity(vp.position, s.liquid, s.liquid_grid, s.kernel, s.dt, work.velocity,
+                       work.wet, work.scratch, s.liquid.field(kInducedVelocity));
+  sphVelocityGradient(vp.position, s.liquid, s.liquid_grid, s.kernel, work.gradient,
+                      s.liquid.field(kInducedVelocity));
   // The steepest strain the liquid resolves: velocities differ by at most about 2 x 2 |v0| across
   // one kernel support h (the channel's liquid reaches about 2 |v0| beside the body).
   const double max_rate = 4.0 * norm(ws.parameters.flow_velocity) / s.kernel.supportRadius();

@@ -47,7 +47,7 @@ std::size_t enforceParticleBudget(VortexParticles& particles, double per_liquid,
                                   std::size_t liquid_in_region);
 
 // One emission event (exposed for tests): appends the shed vortex particles to
-// state.vortex_particles and returns how many. Needs this step's fluid grid and `separation`.
+// state.vortex_particles and returns how many. Needs this step's liquid grid and `separation`.
 std::size_t shedVortexParticles(SimulationState& state, const SeparationResult& separation,
                                 NeighbourLists& scratch);
 

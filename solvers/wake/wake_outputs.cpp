@@ -128,7 +128,7 @@ std::vector<NamedColumn> vortexParticleColumns(const WakeState& ws) {
 }
 
 void declareWakeOutputs(SimulationState& state, WakeElements elements) {
-  state.fluid.declare(kInducedVelocity);
+  state.liquid.declare(kInducedVelocity);
   for (StepCounter& c : wakeCounters(elements)) state.fields.add(std::move(c));
   // The separation points of the frame's step, as a dataset of the frame group itself.
   state.fields.add(

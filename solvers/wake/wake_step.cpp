@@ -11,8 +11,8 @@ namespace wake {
 bool beginWakeStep(SimulationState& s, SeparationResult& separation, std::vector<Vec3>& saved) {
   WakeState& ws = wakeState(s);
   const WakeParameters& w = ws.parameters;
-  if (w.evaluation_interval > 1) saved = s.fluid.field(kInducedVelocity);
-  removeInducedVelocity(s.fluid, w.superposition);
+  if (w.evaluation_interval > 1) saved = s.liquid.field(kInducedVelocity);
+  removeInducedVelocity(s.liquid, w.superposition);
   ws.region = wakeRegion(s.boundary, w.flow_velocity, w.region_length, w.region_margin);
   // The wake stages run after "boundary neighbourhoods" and before integration.
   detectSeparation(s, w.critical_reynolds, separation, /*boundary_lists_current=*/true);
@@ -35,7 +35,7 @@ bool evaluatesInducedVelocity(const SimulationState& s, bool emitted) {
 bool reuseInducedVelocity(SimulationState& s, std::span<const Vec3> saved) {
   WakeState& ws = wakeState(s);
   if (evaluatesInducedVelocity(s, ws.diagnostics.elements_emitted > 0)) return false;
-  const SuperpositionResult r = reapplyInducedVelocity(s.fluid, ws.region, saved);
+  const SuperpositionResult r = reapplyInducedVelocity(s.liquid, ws.region, saved);
   ws.diagnostics.liquid_in_region = r.liquid_in_region;
   ws.diagnostics.max_induced_speed = r.max_induced_speed;
   return true;

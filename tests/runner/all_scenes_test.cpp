@@ -36,7 +36,7 @@ TEST_P(EveryScene, RunsThreeStepsWithEveryVariant) {
   for (const std::string& variant : makeDefaultRegistry().names()) {
     Simulation sim(scene, variant, makeDefaultRegistry(), 2);
     std::printf("%s / %s: %zu liquid + %zu boundary particles\n", scene.name.c_str(),
-                variant.c_str(), sim.state().fluid.size(), sim.state().boundary.size());
+                variant.c_str(), sim.state().liquid.size(), sim.state().boundary.size());
     for (int k = 0; k < 3; ++k) ASSERT_NO_THROW(sim.step()) << variant << " step " << k;
     EXPECT_EQ(sim.liquidInsideObstacles(), 0u);
     const StepStatistics& st = sim.state().stats;

@@ -46,14 +46,14 @@ void expectSameState(const SimulationState& a, const SimulationState& b) {
   ASSERT_EQ(a.step, b.step);
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(a.dt, b.dt);
-  ASSERT_EQ(a.fluid.size(), b.fluid.size());
+  ASSERT_EQ(a.liquid.size(), b.liquid.size());
   // Slot by slot, not by id: the Z-order re-sorting must have produced the same order.
-  for (std::size_t i = 0; i < a.fluid.size(); ++i) {
-    ASSERT_EQ(a.fluid.id[i], b.fluid.id[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.position[i], b.fluid.position[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.velocity[i], b.fluid.velocity[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.density[i], b.fluid.density[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.pressure[i], b.fluid.pressure[i]) << "slot " << i;
+  for (std::size_t i = 0; i < a.liquid.size(); ++i) {
+    ASSERT_EQ(a.liquid.id[i], b.liquid.id[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.position[i], b.liquid.position[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.velocity[i], b.liquid.velocity[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.density[i], b.liquid.density[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.pressure[i], b.liquid.pressure[i]) << "slot " << i;
   }
 }
 
@@ -74,13 +74,13 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(c.time, s.time);
   EXPECT_EQ(c.dt, s.dt);
   EXPECT_EQ(c.stats.dt_cfl, s.stats.dt_cfl);
-  EXPECT_EQ(c.liquidColumn<Vec3>("positions"), s.fluid.position);
-  EXPECT_EQ(c.liquidColumn<Vec3>("velocities"), s.fluid.velocity);
-  EXPECT_EQ(c.liquidColumn<Vec3>("acceleration"), s.fluid.acceleration);
-  EXPECT_EQ(c.liquidColumn<double>("mass"), s.fluid.mass);
-  EXPECT_EQ(c.liquidColumn<double>("density"), s.fluid.density);
-  EXPECT_EQ(c.liquidColumn<double>("pressure"), s.fluid.pressure);
-  EXPECT_EQ(c.liquidColumn<std::uint32_t>("id"), s.fluid.id);
+  EXPECT_EQ(c.liquidColumn<Vec3>("positions"), s.liquid.position);
+  EXPECT_EQ(c.liquidColumn<Vec3>("velocities"), s.liquid.velocity);
+  EXPECT_EQ(c.liquidColumn<Vec3>("acceleration"), s.liquid.acceleration);
+  EXPECT_EQ(c.liquidColumn<double>("mass"), s.liquid.mass);
+  EXPECT_EQ(c.liquidColumn<double>("density"), s.liquid.density);
+  EXPECT_EQ(c.liquidColumn<double>("pressure"), s.liquid.pressure);
+  EXPECT_EQ(c.liquidColumn<std::uint32_t>("id"), s.liquid.id);
   EXPECT_EQ(c.liquid.size(), 7u);  // plain WCSPH declares no field of its own
   EXPECT_TRUE(c.groups.empty());
   EXPECT_EQ(c.boundary_position, s.boundary.position);

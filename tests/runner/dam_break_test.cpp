@@ -15,14 +15,14 @@
 namespace wake {
 namespace {
 
-double totalMass(const FluidParticles& f) {
+double totalMass(const LiquidParticles& f) {
   return std::accumulate(f.mass.begin(), f.mass.end(), 0.0);
 }
 
 TEST(DamBreak, RunsToItsEndWithoutAParticleEscaping) {
   SceneConfig scene = loadSceneFile(test::scenePath("dam_break_quick"));
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
-  const FluidParticles& f = sim.state().fluid;
+  const LiquidParticles& f = sim.state().liquid;
   const std::size_t n0 = f.size();
   const double m0 = totalMass(f);
   const Tank tank = sim.scene().tank;
@@ -58,7 +58,7 @@ void expectIdenticalForOneAndTwoThreads(const char* precision) {
   for (int k = 0; k < 60; ++k) one.step();
   Simulation two(scene, "wcsph", makeDefaultRegistry(), 2);
   for (int k = 0; k < 60; ++k) two.step();
-  const FluidParticles &a = one.state().fluid, &b = two.state().fluid;
+  const LiquidParticles &a = one.state().liquid, &b = two.state().liquid;
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.id[i], b.id[i]);
@@ -74,7 +74,7 @@ TEST(DamBreak, ResultsAreIdenticalForOneAndTwoThreads) {
 }
 
 // The surge front: the mean x of the 20 liquid particles furthest along the tank (m).
-double front(const FluidParticles& f) {
+double front(const LiquidParticles& f) {
   std::vector<double> x;
   for (const Vec3& p : f.position) x.push_back(p.x);
   std::partial_sort(x.begin(), x.begin() + 20, x.end(), std::greater<>());
@@ -84,12 +84,12 @@ double front(const FluidParticles& f) {
 // Steps `sim` past time t and returns its front at t exactly, linear between the steps on either
 // side: two runs' adaptive steps do not land on the same times (a step moves the surge ~1.5 mm).
 double frontAt(Simulation& sim, double t) {
-  double t0 = sim.state().time, f0 = front(sim.state().fluid);
+  double t0 = sim.state().time, f0 = front(sim.state().liquid);
   while (sim.state().time < t) {
-    t0 = sim.state().time, f0 = front(sim.state().fluid);
+    t0 = sim.state().time, f0 = front(sim.state().liquid);
     sim.step();
   }
-  const double t1 = sim.state().time, f1 = front(sim.state().fluid);
+  const double t1 = sim.state().time, f1 = front(sim.state().liquid);
   return t1 > t0 ? f0 + (f1 - f0) * (t - t0) / (t1 - t0) : f1;
 }
 
@@ -114,13 +114,13 @@ TEST(DamBreak, FloatPairLoopsKeepTheDoubleRunsFront) {
     worst = std::max(worst, std::abs(fa - fb));
     last_front = fa;
   }
-  std::vector<Vec3> by_id(a.state().fluid.size());
+  std::vector<Vec3> by_id(a.state().liquid.size());
   for (std::size_t i = 0; i < by_id.size(); ++i)
-    by_id[a.state().fluid.id[i]] = a.state().fluid.position[i];
+    by_id[a.state().liquid.id[i]] = a.state().liquid.position[i];
   double separation = 0.0;
   for (std::size_t i = 0; i < by_id.size(); ++i)
     separation =
-        std::max(separation, norm(b.state().fluid.position[i] - by_id[b.state().fluid.id[i]]));
+        std::max(separation, norm(b.state().liquid.position[i] - by_id[b.state().liquid.id[i]]));
   std::printf("front difference at most %.4g m; largest separation %.4g m\n", worst, separation);
   RecordProperty("front_difference", std::to_string(worst));
   RecordProperty("separation", std::to_string(separation));

@@ -32,9 +32,9 @@ struct Outcome {
 };
 
 bool stateIsFinite(const SimulationState& s) {
-  for (std::size_t i = 0; i < s.fluid.size(); ++i)
-    if (!isFinite(s.fluid.position[i]) || !isFinite(s.fluid.velocity[i]) ||
-        !std::isfinite(s.fluid.density[i]) || !std::isfinite(s.fluid.pressure[i]))
+  for (std::size_t i = 0; i < s.liquid.size(); ++i)
+    if (!isFinite(s.liquid.position[i]) || !isFinite(s.liquid.velocity[i]) ||
+        !std::isfinite(s.liquid.density[i]) || !std::isfinite(s.liquid.pressure[i]))
       return false;
   return true;
 }
@@ -107,12 +107,12 @@ TEST(Extremes, SingleLiquidParticleSettlesOnTheFloor) {
   doc["liquid_blocks"][0] = {{"min", {0.0, 0.0, 0.2}}, {"max", {s, s, 0.2 + s}}};
   // One thread: a parallel loop over one particle is all fork-join overhead.
   Simulation sim(parseScene(doc, "extreme.json"), "wcsph", makeDefaultRegistry(), 1);
-  ASSERT_EQ(sim.state().fluid.size(), 1u);
+  ASSERT_EQ(sim.state().liquid.size(), 1u);
   // 5,000 steps (2.8 s): at the scene's boundary alpha 0.02 it bounces on the floor until about
   // 4,000 steps (|v| 0.052 m/s at 3,000, 0.006 at 4,000, 3e-4 at 5,000; 0.05 damped it by 3,000).
   const Outcome o = run(sim, 5000);
   EXPECT_FALSE(o.stopped) << o.message;
-  const Vec3 x = sim.state().fluid.position[0];
+  const Vec3 x = sim.state().liquid.position[0];
   // It fell (free fall takes 0.2 s) and came to rest. Alone, its own density is only
   // m W(0) = 0.32 rho0, and pressure (clamped at 0) starts only at rho0, so it sinks into the
   // wall's support until the wall supplies the rest: measured 0.23 spacing below the inner face,
@@ -120,14 +120,14 @@ TEST(Extremes, SingleLiquidParticleSettlesOnTheFloor) {
   EXPECT_GT(sim.state().time, 0.3);
   EXPECT_LT(x.z, 0.0);
   EXPECT_GT(x.z, -0.5 * s);
-  EXPECT_LT(norm(sim.state().fluid.velocity[0]), 0.05);
-  EXPECT_NEAR(sim.state().fluid.density[0], 1000.0, 5.0);
+  EXPECT_LT(norm(sim.state().liquid.velocity[0]), 0.05);
+  EXPECT_NEAR(sim.state().liquid.density[0], 1000.0, 5.0);
 }
 
 TEST(Extremes, CoincidentParticlesStayFinite) {
   nlohmann::json doc = smallDamBreak();
   Simulation sim(parseScene(doc, "extreme.json"), "wcsph", makeDefaultRegistry(), 2);
-  FluidParticles& f = sim.state().fluid;
+  LiquidParticles& f = sim.state().liquid;
   // Two interior particles put on one position: r = 0 between them, so the kernel gradient's
   // division by r and the viscosity's 1 / r^2 are exercised.
   std::size_t a = 0, b = 0;

@@ -53,7 +53,7 @@ TEST(Hdf5Output, WritesMetadataStepsFramesAndBoundary) {
   EXPECT_EQ(rowsOf(f, "/steps/sph_solver_ms"), 25u);
   EXPECT_EQ(rowsOf(f, "/steps/stage_ms"), 25u);
   EXPECT_EQ(rowsOf(f, "/boundary/positions"), sim.state().boundary.size());
-  EXPECT_EQ(rowsOf(f, "/frames/000000/positions"), sim.state().fluid.size());
+  EXPECT_EQ(rowsOf(f, "/frames/000000/positions"), sim.state().liquid.size());
   const hsize_t frames = f.openGroup("/frames").getNumObjs();
   EXPECT_GE(frames, 3u);  // frame 0, the interval frames and the final one
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path).replace_extension(".xmf")));
@@ -79,7 +79,7 @@ TEST(Hdf5Output, FixedStepBeyondTheCflBoundStopsWithTheLastGoodFrame) {
   H5::H5File f(path, H5F_ACC_RDONLY);
   EXPECT_EQ(readStringAttribute(f.openGroup("/"), "status"), "fault");
   EXPECT_EQ(f.openGroup("/frames").getNumObjs(), 1u);
-  EXPECT_EQ(rowsOf(f, "/frames/000000/positions"), sim.state().fluid.size());
+  EXPECT_EQ(rowsOf(f, "/frames/000000/positions"), sim.state().liquid.size());
 }
 
 }  // namespace

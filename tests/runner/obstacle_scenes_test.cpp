@@ -30,10 +30,10 @@ TEST(ObstacleScenes, ChannelReachesSteadyStateAroundTheCylinder) {
   const double upstream_end =
       scene.obstacles[0].placement.translation.x - 2 * scene.obstacles[0].radius;
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
-  const auto n0 = static_cast<double>(sim.state().fluid.size());
+  const auto n0 = static_cast<double>(sim.state().liquid.size());
   double min_count = 1e300, max_count = 0, speed_sum = 0;
   int samples = 0;
-  const FluidParticles& f = sim.state().fluid;
+  const LiquidParticles& f = sim.state().liquid;
   while (sim.state().time < scene.end_time) {
     sim.step();
     if (sim.state().step % 10 != 0) continue;

@@ -35,10 +35,10 @@ inline constexpr ParticleField<double> kAge{
     {"age_steps", "1", "steps since the particle entered the liquid"}};
 
 Pipeline makeAgingPipeline(SimulationState& state) {
-  state.fluid.declare(kAge);
+  state.liquid.declare(kAge);
   state.fields.add(StepCounter{{"newborn_particles", "1", "particles of age 1 after the step"},
                                [](const SimulationState& s) {
-                                 const std::vector<double>& age = s.fluid.field(kAge);
+                                 const std::vector<double>& age = s.liquid.field(kAge);
                                  return static_cast<double>(
                                      std::count(age.begin(), age.end(), 1.0));
                                }});
@@ -46,7 +46,7 @@ Pipeline makeAgingPipeline(SimulationState& state) {
   appendSphForceStages(p, state);
   appendSphIntegrationStages(p, state);
   p.append({"aging", TimingColumn::kSphSolver, [](SimulationState& s) {
-              for (double& a : s.fluid.field(kAge)) a += 1.0;
+              for (double& a : s.liquid.field(kAge)) a += 1.0;
             }});
   return p;
 }
@@ -66,11 +66,12 @@ std::string tempPath(const std::string& name) {
 void stepAndCount(Simulation& sim, int n, std::map<std::uint32_t, double>& seen) {
   for (int k = 0; k < n; ++k) {
     sim.step();
-    for (const std::uint32_t id : sim.state().fluid.id) seen[id] += 1.0;
+    for (const std::uint32_t id : sim.state().liquid.id) seen[id] += 1.0;
   }
 }
 
-void expectAgesAreTheOracles(const FluidParticles& f, const std::map<std::uint32_t, double>& seen) {
+void expectAgesAreTheOracles(const LiquidParticles& f,
+                             const std::map<std::uint32_t, double>& seen) {
   const std::vector<double>& age = f.field(kAge);
   ASSERT_EQ(age.size(), f.size());
   for (std::size_t i = 0; i < f.size(); ++i) ASSERT_EQ(age[i], seen.at(f.id[i])) << "slot " << i;
@@ -79,7 +80,7 @@ void expectAgesAreTheOracles(const FluidParticles& f, const std::map<std::uint32
 TEST(OwnVariant, ItsFieldFollowsResortRemovalAndInjection) {
   Simulation sim(loadSceneFile(test::scenePath("cylinder_static_quick")), "aging",
                  registryWithAging(), 1);
-  const std::size_t start = sim.state().fluid.size();
+  const std::size_t start = sim.state().liquid.size();
   std::map<std::uint32_t, double> seen;
   stepAndCount(sim, 39, seen);
   const SimulationState& s = sim.state();
@@ -88,11 +89,11 @@ TEST(OwnVariant, ItsFieldFollowsResortRemovalAndInjection) {
   ASSERT_GT(s.channel->injected, 0u);
   ASSERT_GT(s.channel->removed, 0u);
   stepAndCount(sim, 6, seen);
-  expectAgesAreTheOracles(s.fluid, seen);
+  expectAgesAreTheOracles(s.liquid, seen);
   std::size_t newborn = 0;
-  for (const std::uint32_t id : s.fluid.id) newborn += seen.at(id) == 1.0;
+  for (const std::uint32_t id : s.liquid.id) newborn += seen.at(id) == 1.0;
   EXPECT_EQ(s.fields.findCounter("newborn_particles")->value(s), static_cast<double>(newborn));
-  EXPECT_EQ(s.fluid.size(), start + s.channel->injected - s.channel->removed);
+  EXPECT_EQ(s.liquid.size(), start + s.channel->injected - s.channel->removed);
 }
 
 TEST(OwnVariant, OutputAndSidecarCarryItsFieldAndCounter) {
@@ -110,14 +111,14 @@ TEST(OwnVariant, OutputAndSidecarCarryItsFieldAndCounter) {
   H5::DataSet age = f.openDataSet("/frames/000001/age_steps");
   hsize_t rows = 0;
   age.getSpace().getSimpleExtentDims(&rows);
-  ASSERT_EQ(rows, sim.state().fluid.size());
+  ASSERT_EQ(rows, sim.state().liquid.size());
   std::vector<double> ages(rows);
   age.read(ages.data(), H5::PredType::NATIVE_DOUBLE);
   std::vector<std::uint32_t> ids(rows);
   f.openDataSet("/frames/000001/id").read(ids.data(), H5::PredType::NATIVE_UINT32);
   // Frame rows are sorted by id; the state's are in slot order.
   std::map<std::uint32_t, double> by_id;
-  const FluidParticles& fl = sim.state().fluid;
+  const LiquidParticles& fl = sim.state().liquid;
   for (std::size_t i = 0; i < fl.size(); ++i) by_id[fl.id[i]] = fl.field(kAge)[i];
   for (hsize_t k = 0; k < rows; ++k) ASSERT_EQ(ages[k], by_id.at(ids[k])) << "row " << k;
   EXPECT_EQ(*std::max_element(ages.begin(), ages.end()), 40.0);
@@ -152,16 +153,16 @@ TEST(OwnVariant, CheckpointRestoresItsFieldAndOtherVariantsRefuseIt) {
   const std::string path = tempPath("wake_own_variant.ckpt");
   writeCheckpoint(path, makeCheckpoint(full, 1.0, 1.0));
   const Checkpoint c = readCheckpoint(path);
-  EXPECT_EQ(c.liquidColumn<double>("age_steps"), full.state().fluid.field(kAge));
+  EXPECT_EQ(c.liquidColumn<double>("age_steps"), full.state().liquid.field(kAge));
 
   Simulation resumed(scene, "aging", registryWithAging(), 1);
   restoreCheckpoint(c, resumed.state());
   std::map<std::uint32_t, double> seen_after = seen;
   stepAndCount(full, 20, seen);
   stepAndCount(resumed, 20, seen_after);
-  expectAgesAreTheOracles(resumed.state().fluid, seen_after);
-  EXPECT_EQ(resumed.state().fluid.field(kAge), full.state().fluid.field(kAge));
-  EXPECT_EQ(resumed.state().fluid.position, full.state().fluid.position);
+  expectAgesAreTheOracles(resumed.state().liquid, seen_after);
+  EXPECT_EQ(resumed.state().liquid.field(kAge), full.state().liquid.field(kAge));
+  EXPECT_EQ(resumed.state().liquid.position, full.state().liquid.position);
 
   // Plain WCSPH does not declare the field: the checkpoint does not fit it, and says why.
   Simulation plain(scene, "wcsph", makeDefaultRegistry(), 1);

@@ -29,8 +29,8 @@ nlohmann::json cylinderWith(const nlohmann::json& wake) {
 }
 
 bool finite(const SimulationState& s) {
-  for (std::size_t i = 0; i < s.fluid.size(); ++i)
-    if (!isFinite(s.fluid.position[i]) || !isFinite(s.fluid.velocity[i])) return false;
+  for (std::size_t i = 0; i < s.liquid.size(); ++i)
+    if (!isFinite(s.liquid.position[i]) || !isFinite(s.liquid.velocity[i])) return false;
   for (const Vec3& x : wakeState(s).filaments.nodes())
     if (!isFinite(x)) return false;
   return true;
@@ -69,9 +69,9 @@ TEST(WakeExtremes, ZeroCriticalReynoldsMakesEveryWettedObstacleParticleSeparate)
   ASSERT_FALSE(o.stopped) << o.message;
   // The last step detected on the positions before its integration; redo it brute force there
   // is not possible after the fact, so take one more step and compare with the positions the
-  // detection saw (the fluid grid's input = positions at the start of that step).
+  // detection saw (the liquid grid's input = positions at the start of that step).
   const SimulationState& s = sim.state();
-  const std::vector<Vec3> before = s.fluid.position;
+  const std::vector<Vec3> before = s.liquid.position;
   ASSERT_FALSE(run(sim, 1).stopped);
   std::size_t wetted = 0;
   const double h = s.kernel.supportRadius();
@@ -99,9 +99,9 @@ TEST(WakeExtremes, HugeCriticalReynoldsGivesExactlyWcsph) {
   ASSERT_FALSE(run(plain, 40).stopped);
   EXPECT_EQ(wakeState(wake.state()).filaments.filamentCount(), 0u);
   EXPECT_EQ(wakeState(wake.state()).diagnostics.separation_points, 0u);
-  ASSERT_EQ(wake.state().fluid.size(), plain.state().fluid.size());
-  for (std::size_t i = 0; i < plain.state().fluid.size(); ++i)
-    ASSERT_EQ(wake.state().fluid.position[i], plain.state().fluid.position[i]) << "slot " << i;
+  ASSERT_EQ(wake.state().liquid.size(), plain.state().liquid.size());
+  for (std::size_t i = 0; i < plain.state().liquid.size(); ++i)
+    ASSERT_EQ(wake.state().liquid.position[i], plain.state().liquid.position[i]) << "slot " << i;
 }
 
 // No obstacle, so Cv is empty: the wake variants run and equal WCSPH bit for bit.
@@ -114,8 +114,8 @@ TEST(WakeExtremes, EmptyWakeRegionGivesExactlyWcsph) {
     ASSERT_FALSE(run(wake, 15).stopped) << variant;
     ASSERT_FALSE(run(plain, 15).stopped);
     EXPECT_EQ(wakeState(wake.state()).diagnostics.liquid_in_region, 0u);
-    for (std::size_t i = 0; i < plain.state().fluid.size(); ++i)
-      ASSERT_EQ(wake.state().fluid.position[i], plain.state().fluid.position[i])
+    for (std::size_t i = 0; i < plain.state().liquid.size(); ++i)
+      ASSERT_EQ(wake.state().liquid.position[i], plain.state().liquid.position[i])
           << variant << " slot " << i;
   }
 }

@@ -49,7 +49,7 @@ RestLattice restLattice(const char* kernel) {
   doc["discretisation"]["kernel"] = kernel;
   RestLattice r{parseScene(doc, "<resting tank>"), nullptr};
   r.state = buildInitialState(r.scene);
-  updateFluidNeighbours(*r.state);
+  updateLiquidNeighbours(*r.state);
   updateBoundaryNeighbours(*r.state);
   return r;
 }
@@ -98,7 +98,7 @@ TEST(ScenePreparation, StartLatticeSumsRestDensityWithEitherKernel) {
     const SceneConfig& scene = lattice.scene;
     const std::unique_ptr<SimulationState>& state = lattice.state;
     computeSummationDensity(*state);
-    const FluidParticles& f = state->fluid;
+    const LiquidParticles& f = state->liquid;
     const double h = scene.sph.support_radius, rho0 = scene.sph.rest_density;
     const bool wendland = scene.sph.kernel_shape == KernelShape::kWendlandC2;
     const double expected =
@@ -212,7 +212,7 @@ double bottomLayerPressureRatio(const std::string& boundary_pressure) {
   nlohmann::json doc = restingTank(boundary_pressure, 0.02);
   const SceneConfig scene = parseScene(doc, "<resting tank>");
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), kThreads);
-  const FluidParticles& f = sim.state().fluid;
+  const LiquidParticles& f = sim.state().liquid;
   const double s = scene.sph.spacing;
   std::vector<bool> bottom(f.size());
   double count = 0.0;

@@ -29,7 +29,7 @@ std::vector<Vec3> accelerations(bool on_induced, Motion motion) {
   doc["fluid"]["viscosity_alpha"] = 0.5;
   doc["fluid"]["viscosity_on_induced"] = on_induced;
   auto state = buildInitialState(parseScene(doc, "<tank>"));
-  FluidParticles& f = state->fluid;
+  LiquidParticles& f = state->liquid;
   std::vector<Vec3>& induced = f.declare(kInducedVelocity);  // the test plays the wake stage
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 v{0.25 * f.position[i].z, 0.0, 0.0};
@@ -37,7 +37,7 @@ std::vector<Vec3> accelerations(bool on_induced, Motion motion) {
     f.velocity[i] = motion == Motion::kResolved ? v : v + w;
     induced[i] = motion == Motion::kWInduced ? w : Vec3{};
   }
-  updateFluidNeighbours(*state);
+  updateLiquidNeighbours(*state);
   updateBoundaryNeighbours(*state);
   computeSummationDensity(*state);
   computeBoundaryPressure(*state);

@@ -70,7 +70,7 @@ std::unique_ptr<SimulationState> makeState(const SphParameters& params, bool flo
         const Vec3 x{(i + 0.5) * kSpacing + jitter(rng), (j + 0.5) * kSpacing + jitter(rng),
                      (k + 0.5) * kSpacing + jitter(rng)};
         const Vec3 v{speed(rng), speed(rng), speed(rng)};
-        state->fluid.add(x, v, m0 * mass_scale(rng), params.rest_density, id++);
+        state->liquid.add(x, v, m0 * mass_scale(rng), params.rest_density, id++);
       }
   if (floor) {
     BoundaryParticles& b = state->boundary;
@@ -156,7 +156,7 @@ double oracleSelfExcess(double h, double s, KernelShape shape) {
 
 // Akinci 2012 Eq. 6: rho_i = sum_j m_j W_ij + sum_b Psi_b W_ib, all pairs, less the self-density
 // correction m_i (L - 1) / s^3 with Wendland C2.
-std::vector<double> oracleDensity(const FluidParticles& f, const std::vector<double>& mass,
+std::vector<double> oracleDensity(const LiquidParticles& f, const std::vector<double>& mass,
                                   const BoundaryParticles& b, const std::vector<double>& psi,
                                   double h, KernelShape shape) {
   std::vector<double> rho(f.size(), 0.0);
@@ -203,7 +203,7 @@ double oracleReference(const SphParameters& p, const Vec3& x) {
 }
 
 Accelerations oracleAccelerations(const SimulationState& s, bool unclamped_ghost = false) {
-  const FluidParticles& f = s.fluid;
+  const LiquidParticles& f = s.liquid;
   const BoundaryParticles& b = s.boundary;
   const SphParameters& p = s.sph;
   const double h = p.support_radius, c = p.speed_of_sound, rho0 = p.rest_density;
@@ -262,7 +262,7 @@ double maxScaledError(const std::vector<Vec3>& got, const Accelerations& want) {
 
 // The density stages of appendSphDensityAndForceStages, in its order.
 void runDensityStages(SimulationState& s) {
-  updateFluidNeighbours(s);
+  updateLiquidNeighbours(s);
   updateBoundaryNeighbours(s);
   computeSummationDensity(s);
   if (s.sph.boundary_pressure == BoundaryPressure::kGhost && s.boundary.size() > 0)
@@ -286,13 +286,13 @@ std::vector<std::uint32_t> sorted(std::span<const std::uint32_t> list) {
 // order is kept. Boundary lists: every boundary particle within h. Compared as sets, exactly.
 TEST(SphStageOracle, NeighbourUpdateListsExactlyThePairsWithinTheSupport) {
   auto state = makeState(stageParameters(), true);
-  const FluidParticles before = state->fluid;
+  const LiquidParticles before = state->liquid;
   for (const std::int64_t step : {0, 1}) {
     state->step = step;
-    const std::vector<std::uint32_t> order_before = state->fluid.id;
-    updateFluidNeighbours(*state);
+    const std::vector<std::uint32_t> order_before = state->liquid.id;
+    updateLiquidNeighbours(*state);
     updateBoundaryNeighbours(*state);
-    const FluidParticles& f = state->fluid;
+    const LiquidParticles& f = state->liquid;
     const BoundaryParticles& b = state->boundary;
     if (step == 1) {
       EXPECT_EQ(f.id, order_before);
@@ -304,21 +304,21 @@ TEST(SphStageOracle, NeighbourUpdateListsExactlyThePairsWithinTheSupport) {
       ASSERT_EQ(f.position[i], before.position[k]) << "slot " << i;
       ASSERT_EQ(f.velocity[i], before.velocity[k]) << "slot " << i;
       ASSERT_EQ(f.mass[i], before.mass[k]) << "slot " << i;
-      std::vector<std::uint32_t> fluid_want, boundary_want;
+      std::vector<std::uint32_t> liquid_want, boundary_want;
       for (std::uint32_t j = 0; j < f.size(); ++j)
-        if (squaredNorm(f.position[i] - f.position[j]) < h * h) fluid_want.push_back(j);
+        if (squaredNorm(f.position[i] - f.position[j]) < h * h) liquid_want.push_back(j);
       for (std::uint32_t j = 0; j < b.size(); ++j)
         if (squaredNorm(f.position[i] - b.position[j]) < h * h) boundary_want.push_back(j);
-      ASSERT_EQ(sorted(state->fluid_neighbours.of(i)), fluid_want) << "step " << step << " " << i;
+      ASSERT_EQ(sorted(state->liquid_neighbours.of(i)), liquid_want) << "step " << step << " " << i;
       ASSERT_EQ(sorted(state->boundary_neighbours.of(i)), boundary_want) << "step " << step;
       pairs += boundary_want.size();
     }
     EXPECT_GT(pairs, 300u);  // the floor is reached, not an empty comparison
   }
-  std::vector<std::uint32_t> ids = state->fluid.id;
+  std::vector<std::uint32_t> ids = state->liquid.id;
   std::sort(ids.begin(), ids.end());
   for (std::uint32_t k = 0; k < ids.size(); ++k) ASSERT_EQ(ids[k], k);
-  EXPECT_NE(state->fluid.id, before.id);  // the re-sort did re-order: the check above had work
+  EXPECT_NE(state->liquid.id, before.id);  // the re-sort did re-order: the check above had work
 }
 
 // akinci_boundary.h, Eq. 4-5 against oraclePsi; known volumes are kept exactly.
@@ -353,7 +353,7 @@ TEST(SphStageOracle, SummationDensityIsTheAllPairsKernelSum) {
   for (const KernelShape shape : kShapes) {
     auto state = makeState(stageParameters(shape), true);
     runDensityStages(*state);
-    const FluidParticles& f = state->fluid;
+    const LiquidParticles& f = state->liquid;
     const double h = state->sph.support_radius;
     const std::vector<double> psi = oraclePsi(state->boundary, state->sph.rest_density, h, shape);
     const std::vector<double> want = oracleDensity(f, f.mass, state->boundary, psi, h, shape);
@@ -383,7 +383,7 @@ TEST(SphStageOracle, SummationDensityIsTheAllPairsKernelSum) {
 // rounding: |p - oracle| < 1e-14 B max(1, (rho/rho0)^gamma). Below rho0 a clamped p is exactly 0.
 TEST(SphStageOracle, TaitEquationOfStateMatchesTheClosedForm) {
   auto state = makeState(stageParameters(), false);
-  FluidParticles& f = state->fluid;
+  LiquidParticles& f = state->liquid;
   const double rho0 = state->sph.rest_density;
   for (std::size_t i = 0; i < f.size(); ++i)
     f.density[i] = rho0 * (0.9 + 0.2 * static_cast<double>(i) / static_cast<double>(f.size()));
@@ -427,7 +427,7 @@ TEST(SphStageOracle, GhostBoundaryPressureIsTheScaledLiquidSum) {
   for (std::size_t k = 0; k < b.size(); ++k)
     b.fill_scale[k] = b.position[k].z > -kSpacing ? kappa(rng) : 0.0;
   runDensityStages(*state);
-  const FluidParticles& f = state->fluid;
+  const LiquidParticles& f = state->liquid;
   const SphParameters& p = state->sph;
   const double stiffness = taitStiffness(p);
   double worst_rho = 0.0, worst_p = 0.0;
@@ -460,7 +460,7 @@ void setForceInputs(SimulationState& state, bool induced) {
   BoundaryParticles& b = state.boundary;
   for (std::size_t k = 0; k < b.size(); ++k)
     b.fill_scale[k] = b.position[k].z > -kSpacing ? 6.0 : 0.0;
-  FluidParticles& f = state.fluid;
+  LiquidParticles& f = state.liquid;
   if (!induced) return;
   std::vector<Vec3>& u = f.declare(kInducedVelocity);  // the test plays the wake stage
   for (std::size_t i = 0; i < f.size(); i += 2)
@@ -505,13 +505,13 @@ TEST(SphStageOracle, PressureAndViscosityAccelerationsAreThePairSums) {
     if (c.reference == kHydrostatic) {
       // The still surface through the block, so that the liquid lies on both sides of it.
       std::vector<double> z;
-      for (const Vec3& x : state->fluid.position) z.push_back(x.z);
+      for (const Vec3& x : state->liquid.position) z.push_back(x.z);
       std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
       state->sph.still_surface_z = z[z.size() / 2] + 0.3 * kSpacing;
     }
     setForceInputs(*state, c.induced);
     BoundaryParticles& b = state->boundary;
-    FluidParticles& f = state->fluid;
+    LiquidParticles& f = state->liquid;
     runForceStages(*state);
     if (c.mode == BoundaryPressure::kGhost) {
       EXPECT_GT(std::count_if(b.pressure.begin(), b.pressure.end(), [](double p) { return p > 0; }),
@@ -581,7 +581,7 @@ TEST(SphStageOracle, FloatPairSumsAreTheOraclesToFloatRoundOff) {
     auto state = makeState(params, true);
     setForceInputs(*state, true);
     BoundaryParticles& b = state->boundary;
-    FluidParticles& f = state->fluid;
+    LiquidParticles& f = state->liquid;
     runForceStages(*state);
     const double h = params.support_radius;
     const std::vector<double> psi = oraclePsi(b, params.rest_density, h, c.shape);
@@ -615,7 +615,7 @@ TEST(SphStageOracle, LiquidPairForcesConserveMomentumAndAngularMomentum) {
   params.clamp_negative_pressure = false;
   auto state = makeState(params, false);
   runForceStages(*state);
-  const FluidParticles& f = state->fluid;
+  const LiquidParticles& f = state->liquid;
   const Accelerations want = oracleAccelerations(*state);
   Vec3 centre;
   for (const Vec3& x : f.position) centre += x / static_cast<double>(f.size());
@@ -639,11 +639,11 @@ TEST(SphStageOracle, LiquidPairForcesConserveMomentumAndAngularMomentum) {
 // exact, so each component is one rounded addition however the compiler contracts it: exact.
 TEST(SphStageOracle, SymplecticEulerUpdatesVelocityThenPosition) {
   auto state = makeState(stageParameters(), false);
-  FluidParticles& f = state->fluid;
+  LiquidParticles& f = state->liquid;
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> accel(-50.0, 50.0);
   for (Vec3& a : f.acceleration) a = {accel(rng), accel(rng), accel(rng)};
-  const FluidParticles before = f;
+  const LiquidParticles before = f;
   const double dt = std::ldexp(1.0, -12);
   state->dt = dt;
   state->time = 0.25;
@@ -669,7 +669,7 @@ TEST(SphStageOracle, SymplecticEulerUpdatesVelocityThenPosition) {
 TEST(SphStageOracle, TimeStepIsTheSmallestBound) {
   const SphParameters params = stageParameters();
   auto state = makeState(params, false);
-  FluidParticles& f = state->fluid;
+  LiquidParticles& f = state->liquid;
   const double h = params.support_radius, c = params.speed_of_sound;
   const TimeStepParameters tp = state->time_step;
   struct Case {

@@ -26,7 +26,7 @@ nlohmann::json tank(double relaxation_time) {
   return doc;
 }
 
-double maxDisplacementById(const FluidParticles& a, const FluidParticles& b) {
+double maxDisplacementById(const LiquidParticles& a, const LiquidParticles& b) {
   std::vector<Vec3> by_id(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) by_id[a.id[i]] = a.position[i];
   double d = 0.0;
@@ -39,7 +39,7 @@ TEST(StartRelaxation, ZeroDurationLeavesTheLatticeAsBuilt) {
   const auto built = buildInitialState(scene);
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), kThreads);
   EXPECT_EQ(sim.relaxation().steps, 0);
-  EXPECT_EQ(maxDisplacementById(built->fluid, sim.state().fluid), 0.0);
+  EXPECT_EQ(maxDisplacementById(built->liquid, sim.state().liquid), 0.0);
 }
 
 // The liquid settles at rest whatever its initial velocity; the run then starts at t = 0, step
@@ -54,18 +54,18 @@ TEST(StartRelaxation, RestoresClockAndInitialVelocities) {
   EXPECT_GT(r.steps, 50);
   EXPECT_EQ(sim.state().time, 0.0);
   EXPECT_EQ(sim.state().step, 0);
-  for (const Vec3& v : sim.state().fluid.velocity) {
+  for (const Vec3& v : sim.state().liquid.velocity) {
     ASSERT_EQ(v.x, 0.25);
     ASSERT_EQ(v.y, -0.5);
     ASSERT_EQ(v.z, 0.0);
   }
   // Moved, but by a small fraction of a spacing: settling, not flow.
-  const double moved = maxDisplacementById(built->fluid, sim.state().fluid);
+  const double moved = maxDisplacementById(built->liquid, sim.state().liquid);
   EXPECT_GT(moved, 1e-6);
   EXPECT_LT(moved, 0.2 * scene.sph.spacing);
 }
 
-double maxAcceleration(const FluidParticles& f) {
+double maxAcceleration(const LiquidParticles& f) {
   double a = 0.0;
   for (const Vec3& x : f.acceleration) a = std::max(a, norm(x));
   return a;
@@ -87,8 +87,8 @@ TEST(StartRelaxation, SettlingReleasesTheLatticeEnergy) {
   settled.step();
   const EnergyBudget a = energyBudget(lattice.state()), b = energyBudget(settled.state());
   EXPECT_LT(b.total(), a.total() - 1.0);
-  const double a_lattice = maxAcceleration(lattice.state().fluid);
-  const double a_settled = maxAcceleration(settled.state().fluid);
+  const double a_lattice = maxAcceleration(lattice.state().liquid);
+  const double a_settled = maxAcceleration(settled.state().liquid);
   RecordProperty("max_acceleration_lattice", std::to_string(a_lattice));
   RecordProperty("max_acceleration_settled", std::to_string(a_settled));
   RecordProperty("final_max_acceleration", std::to_string(r.final_max_acceleration));

@@ -61,7 +61,7 @@ Stats curvatureStats(const BallGeometry& b) {
 
 TEST(CsfGeometry, ColourAndNormalsOfABall) {
   const BallGeometry b = ball(8.0);
-  const FluidParticles& f = b.state->fluid;
+  const LiquidParticles& f = b.state->liquid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double r = norm(f.position[i]);
     if (r < 8.0 * kSpacing - kH - 1e-9) {
@@ -113,7 +113,7 @@ TEST(CsfGeometry, CurvatureOfLatticeBallsHasTheRightSign) {
 
 TEST(CsfForce, PullsSurfaceParticlesInwardsOnly) {
   BallGeometry b = ball(8.0);
-  FluidParticles& f = b.state->fluid;
+  LiquidParticles& f = b.state->liquid;
   for (Vec3& a : f.acceleration) a = {};
   applySurfaceTension(*b.state, 0.0728, 2.0, b.field);
   Vec3 net{};

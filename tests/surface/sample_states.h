@@ -24,12 +24,12 @@ inline std::unique_ptr<SimulationState> emptyState(double extent) {
 
 inline void addParticle(SimulationState& state, const Vec3& x) {
   const double s = state.sph.spacing, rho0 = state.sph.rest_density;
-  state.fluid.add(x, {}, rho0 * s * s * s, rho0, static_cast<std::uint32_t>(state.fluid.size()));
+  state.liquid.add(x, {}, rho0 * s * s * s, rho0, static_cast<std::uint32_t>(state.liquid.size()));
 }
 
 inline void buildNeighbours(SimulationState& state) {
-  state.fluid_grid.build(state.fluid.position);
-  state.fluid_grid.query(state.fluid.position, state.fluid_neighbours);
+  state.liquid_grid.build(state.liquid.position);
+  state.liquid_grid.query(state.liquid.position, state.liquid_neighbours);
 }
 
 inline std::unique_ptr<SimulationState> latticeState(int n, const std::function<bool(Vec3)>& keep) {

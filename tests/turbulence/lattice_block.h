@@ -27,11 +27,11 @@ inline std::unique_ptr<SimulationState> lattice(int n, int nz, const std::functi
     for (int j = -n; j < n; ++j)
       for (int k = -nz; k < nz; ++k) {
         const Vec3 x{(i + 0.5) * kS, (j + 0.5) * kS, (k + 0.5) * kS};
-        s->fluid.add(x, v(x), rho0 * kS * kS * kS, rho0,
-                     static_cast<std::uint32_t>(s->fluid.size()));
+        s->liquid.add(x, v(x), rho0 * kS * kS * kS, rho0,
+                      static_cast<std::uint32_t>(s->liquid.size()));
       }
-  s->fluid_grid.build(s->fluid.position);
-  s->fluid_grid.query(s->fluid.position, s->fluid_neighbours);
+  s->liquid_grid.build(s->liquid.position);
+  s->liquid_grid.query(s->liquid.position, s->liquid_neighbours);
   return s;
 }
 

@@ -31,7 +31,7 @@ namespace {
 std::unique_ptr<SimulationState> micropolarLattice(int n, int nz,
                                                    const std::function<Vec3(Vec3)>& v) {
   auto s = lattice(n, nz, v);
-  s->fluid.declare(kMicroRotation);
+  s->liquid.declare(kMicroRotation);
   return s;
 }
 
@@ -42,7 +42,7 @@ Vec3 rigid(const Vec3& omega, const Vec3& x) {
 TEST(Micropolar, RigidlyRotatingBlockIsInEquilibriumUpToItsCorners) {
   const Vec3 omega{0.4, -0.7, 1.2};  // rad/s
   auto s = micropolarLattice(5, 5, [&](Vec3 x) { return rigid(omega, x); });
-  FluidParticles& f = s->fluid;
+  LiquidParticles& f = s->liquid;
   std::fill(f.field(kMicroRotation).begin(), f.field(kMicroRotation).end(), omega);
   MicropolarParameters p;
   auto field = std::make_shared<MicropolarField>();
@@ -84,7 +84,7 @@ SpinUp spinUp(double dt, int steps) {
   const Vec3 discrete = omega * (1.0 - std::pow(1.0 + 2.0 * k * dt, -steps));
   const Vec3 exact = omega * (1.0 - std::exp(-2.0 * k * dt * steps));
   SpinUp r;
-  for (const Vec3& w : s->fluid.field(kMicroRotation))
+  for (const Vec3& w : s->liquid.field(kMicroRotation))
     r.worst_discrete = std::max(r.worst_discrete, norm(w - discrete) / norm(discrete));
   r.error = norm(discrete - exact) / norm(exact);
   return r;
@@ -102,7 +102,7 @@ TEST(Micropolar, SpinRelaxesTowardsHalfTheVorticityAtTheClosedFormRate) {
 
 TEST(Micropolar, CurlOfALinearMicroRotationIsExactEverywhere) {
   auto s = micropolarLattice(4, 4, [](Vec3) { return Vec3{}; });
-  FluidParticles& f = s->fluid;
+  LiquidParticles& f = s->liquid;
   // omega = B x, curl = (B_zy - B_yz, B_xz - B_zx, B_yx - B_xy) = (0.7 + 0.4, 0.2 - 0.9, 1.5 + 0.5)
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 x = f.position[i];
@@ -139,7 +139,7 @@ double brookshawLatticeSum(const SimulationState& s) {
 
 TEST(Micropolar, LaplacianOfAQuadraticIsExactUpToTheLatticeSum) {
   auto s = micropolarLattice(5, 5, [](Vec3) { return Vec3{}; });
-  FluidParticles& f = s->fluid;
+  LiquidParticles& f = s->liquid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 x = f.position[i];
     const double q = x.x * x.x + 2.0 * x.y * x.y - 0.5 * x.z * x.z + x.x * x.y;  // lap = 5
@@ -163,7 +163,7 @@ TEST(Micropolar, LaplacianOfAQuadraticIsExactUpToTheLatticeSum) {
 
 TEST(Micropolar, DiffusionConservesTotalSpinAndKeepsAMaximumPrinciple) {
   auto s = micropolarLattice(4, 4, [](Vec3) { return Vec3{}; });
-  FluidParticles& f = s->fluid;
+  LiquidParticles& f = s->liquid;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (std::size_t i = 0; i < f.size(); ++i) {
@@ -209,7 +209,7 @@ Balance momentumBalance(double sigma, int n) {
   auto s = micropolarLattice(n, n, [&](Vec3 x) {
     return Vec3{-x.y, x.x, 0.2 * x.x} * (3.0 * envelope(x));
   });
-  FluidParticles& f = s->fluid;
+  LiquidParticles& f = s->liquid;
   for (std::size_t i = 0; i < f.size(); ++i)
     f.field(kMicroRotation)[i] = Vec3{0.3, -0.2, 1.0} * (2.0 * envelope(f.position[i]));
   MicropolarParameters p;
@@ -260,7 +260,7 @@ TEST(Micropolar, RejectsBadParametersAndMismatchedFields) {
     bad.*key = std::nan("");
     EXPECT_THROW(makeMicropolarStages(bad), std::invalid_argument);
   }
-  s->fluid.field(kMicroRotation).pop_back();
+  s->liquid.field(kMicroRotation).pop_back();
   EXPECT_THROW(computeMicropolarCurls(*s, field), std::invalid_argument);
 }
 

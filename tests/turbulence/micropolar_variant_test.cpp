@@ -89,7 +89,7 @@ TEST(MicropolarScene, MicroRotationFollowsItsParticleThroughTheResort) {
   doc["micropolar"] = {{"inverse_microinertia", 0.0}, {"spin_viscosity", 0.0}};
   doc["discretisation"]["resort_interval"] = 5;
   Simulation sim(parseScene(doc, "mp"), "micropolar", makeDefaultRegistry(), 1);
-  FluidParticles& f = sim.state().fluid;
+  LiquidParticles& f = sim.state().liquid;
   for (std::size_t i = 0; i < f.size(); ++i) f.field(kMicroRotation)[i] = {0.0, 0.0, 1.0 * f.id[i]};
   for (int k = 0; k < 12; ++k) sim.step();
   std::size_t moved = 0;

@@ -29,10 +29,10 @@ inline nlohmann::json smallScene() {
 // L_z about the block's vertical axis, kg m^2/s.
 inline double angularMomentum(const SimulationState& s) {
   double l = 0.0;
-  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
-    const Vec3& x = s.fluid.position[i];
-    const Vec3& v = s.fluid.velocity[i];
-    l += s.fluid.mass[i] * ((x.x - 0.3) * v.y - (x.y - 0.3) * v.x);
+  for (std::size_t i = 0; i < s.liquid.size(); ++i) {
+    const Vec3& x = s.liquid.position[i];
+    const Vec3& v = s.liquid.velocity[i];
+    l += s.liquid.mass[i] * ((x.x - 0.3) * v.y - (x.y - 0.3) * v.x);
   }
   return l;
 }
@@ -46,10 +46,10 @@ inline void expectPlainWcsph(const nlohmann::json& scene, const std::string& var
     a.step();
     b.step();
   }
-  ASSERT_EQ(a.state().fluid.size(), b.state().fluid.size());
-  for (std::size_t i = 0; i < a.state().fluid.size(); ++i) {
-    EXPECT_EQ(a.state().fluid.position[i], b.state().fluid.position[i]) << i;
-    EXPECT_EQ(a.state().fluid.velocity[i], b.state().fluid.velocity[i]) << i;
+  ASSERT_EQ(a.state().liquid.size(), b.state().liquid.size());
+  for (std::size_t i = 0; i < a.state().liquid.size(); ++i) {
+    EXPECT_EQ(a.state().liquid.position[i], b.state().liquid.position[i]) << i;
+    EXPECT_EQ(a.state().liquid.velocity[i], b.state().liquid.velocity[i]) << i;
   }
 }
 
@@ -57,7 +57,7 @@ inline void expectPlainWcsph(const nlohmann::json& scene, const std::string& var
 // liquid at rest, then `steps` steps of `variant`: the fraction of L_z left.
 inline double swirlKept(const nlohmann::json& scene, const std::string& variant, int steps) {
   Simulation sim(parseScene(scene, "swirl"), variant, makeDefaultRegistry(), 1);
-  FluidParticles& f = sim.state().fluid;
+  LiquidParticles& f = sim.state().liquid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double x = f.position[i].x - 0.3, y = f.position[i].y - 0.3;
     const double r2 = std::max(x * x + y * y, 1e-12);

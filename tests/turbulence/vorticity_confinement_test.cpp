@@ -38,8 +38,8 @@ TEST(VorticityConfinement, CurlOfALinearFieldIsExactUpToTheLatticeSum) {
   EXPECT_NEAR(c, 1.0, 0.025);  // 1.0200 measured
   const Vec3 exact{1.1, -0.7, 2.0};
   std::size_t checked = 0;
-  for (std::size_t i = 0; i < s->fluid.size(); ++i)
-    if (inside(s->fluid.position[i], 6, 6, kH)) {
+  for (std::size_t i = 0; i < s->liquid.size(); ++i)
+    if (inside(s->liquid.position[i], 6, 6, kH)) {
       EXPECT_NEAR(norm(w[i] - exact * c), 0.0, 1e-12) << i;
       ++checked;
     }
@@ -53,9 +53,9 @@ TEST(VorticityConfinement, NoForceInUniformRotation) {
   computeVorticity(*s, field.vorticity);
   computeConfinement(*s, 1.0, field);
   double interior = 0.0, edge = 0.0;
-  for (std::size_t i = 0; i < s->fluid.size(); ++i) {
+  for (std::size_t i = 0; i < s->liquid.size(); ++i) {
     const double a = norm(field.acceleration[i]);
-    if (inside(s->fluid.position[i], 8, 8, 2.0 * kH))
+    if (inside(s->liquid.position[i], 8, 8, 2.0 * kH))
       interior = std::max(interior, a);
     else
       edge = std::max(edge, a);
@@ -90,7 +90,7 @@ LambOseenError lambOseen(double sigma, int n) {
   computeConfinement(*s, kEpsilon, field);
   const double c = latticeIdentity(*s);
   LambOseenError e;
-  const FluidParticles& f = s->fluid;
+  const LiquidParticles& f = s->liquid;
   for (std::size_t i = 0; i < f.size(); ++i) {
     e.power += f.mass[i] * dot(field.acceleration[i], f.velocity[i]);
     const Vec3 x = f.position[i];

@@ -23,15 +23,15 @@ std::unique_ptr<SimulationState> handState() {
   sph.dynamic_viscosity = 1.0;
   const Domain box{{-1.0, -1.0, -1.0}, {1.0, 1.0, 1.0}};
   auto s = std::make_unique<SimulationState>(sph, TimeStepParameters{}, box, box);
-  s->fluid.add({0.05, 0.0, 0.0}, {1.0, 0.0, 0.0}, 1.0, 1000.0, 0);
-  s->fluid.add({0.0, 0.05, 0.0}, {0.5, 0.2, 0.0}, 1.0, 1010.0, 1);
-  s->fluid.add({0.2, 0.0, 0.0}, {100.0, 0.0, 0.0}, 1.0, 2000.0, 2);
+  s->liquid.add({0.05, 0.0, 0.0}, {1.0, 0.0, 0.0}, 1.0, 1000.0, 0);
+  s->liquid.add({0.0, 0.05, 0.0}, {0.5, 0.2, 0.0}, 1.0, 1010.0, 1);
+  s->liquid.add({0.2, 0.0, 0.0}, {100.0, 0.0, 0.0}, 1.0, 2000.0, 2);
   s->boundary.add({0.0, -0.05, 0.0}, {0.0, 1.0, 0.0}, 0);  // wall, wetted
   s->boundary.add({0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, 1);
   s->boundary.add({0.0, 0.0, 0.8}, {0.0, 0.0, 1.0}, 1);  // dry
   s->boundary.velocity[1] = {0.1, 0.0, 0.0};
   s->boundary.characteristic_length = {0.0, 0.2, 0.2};
-  s->fluid_grid.build(s->fluid.position);
+  s->liquid_grid.build(s->liquid.position);
   return s;
 }
 
@@ -64,7 +64,7 @@ TEST(SeparationDetection, LimitsOfTheCriticalReynoldsNumber) {
 
 TEST(SeparationDetection, RejectsAStaleGrid) {
   auto s = handState();
-  s->fluid.add({0.5, 0.5, 0.5}, {}, 1.0, 1000.0, 3);
+  s->liquid.add({0.5, 0.5, 0.5}, {}, 1.0, 1000.0, 3);
   SeparationResult r;
   EXPECT_THROW(detectSeparation(*s, 0.0, r), std::logic_error);
 }

@@ -30,8 +30,8 @@ TEST(SeparationOnCylinder, TransposedBoundaryListsGiveTheQueriedPairs) {
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
   while (sim.state().time < 0.5) sim.step();
   SimulationState& s = sim.state();
-  s.fluid_grid.build(s.fluid.position);
-  s.boundary_grid.query(s.fluid.position, s.boundary_neighbours);
+  s.liquid_grid.build(s.liquid.position);
+  s.boundary_grid.query(s.liquid.position, s.boundary_neighbours);
   SeparationResult queried, transposed;
   detectSeparation(s, 500.0, queried, false);
   detectSeparation(s, 500.0, transposed, true);
@@ -62,8 +62,8 @@ TEST(SeparationOnCylinder, TransposedPathWithoutObstacles) {
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 1);
   sim.step();
   SimulationState& s = sim.state();
-  s.fluid_grid.build(s.fluid.position);
-  s.boundary_grid.query(s.fluid.position, s.boundary_neighbours);
+  s.liquid_grid.build(s.liquid.position);
+  s.boundary_grid.query(s.liquid.position, s.boundary_neighbours);
   SeparationResult r;
   detectSeparation(s, 0.0, r, true);
   EXPECT_TRUE(r.points.empty());
@@ -77,7 +77,7 @@ TEST(SeparationOnCylinder, AngleHistogramAfterOneSecond) {
   // The grid of the last step is over the liquid before integration: rebuild it over the current
   // positions (what a stage between the force stages and integration would see).
   SimulationState& s = sim.state();
-  s.fluid_grid.build(s.fluid.position);
+  s.liquid_grid.build(s.liquid.position);
   const BoundaryParticles& b = s.boundary;
   const Vec3 centre = scene.obstacles.at(0).placement.translation;
   const Vec3 upstream = -scene.flow_velocity / norm(scene.flow_velocity);

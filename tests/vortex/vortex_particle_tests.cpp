@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 #include "core/neighbour_search.h"
 #include "core/smoothing_kernel.h"
 #include "vortex/mat3.h"
@@ -163,7 +163,7 @@ TEST(BlobInducedVelocity, RejectsBadArguments) {
 // An n^3 lattice of liquid particles at spacing h/2 from the origin (mass rho0 s^3, density rho0)
 // carrying the linear velocity u = A x + b, and its neighbour grid.
 struct Lattice {
-  FluidParticles fluid;
+  LiquidParticles liquid;
   NeighbourSearch grid;
   SmoothingKernel kernel{kH};
   double extent;  // the last lattice coordinate, m
@@ -176,14 +176,14 @@ struct Lattice {
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {
           const Vec3 x{kSpacing * i, kSpacing * j, kSpacing * k};
-          fluid.add(x, A * x + b, kRho0 * kSpacing * kSpacing * kSpacing, kRho0, id++);
+          liquid.add(x, A * x + b, kRho0 * kSpacing * kSpacing * kSpacing, kRho0, id++);
         }
-    grid.build(fluid.position);
+    grid.build(liquid.position);
   }
 
   std::vector<Mat3> gradient(std::span<const Vec3> points) const {
     std::vector<Mat3> g(points.size());
-    sphVelocityGradient(points, fluid, grid, kernel, g);
+    sphVelocityGradient(points, liquid, grid, kernel, g);
     return g;
   }
 };
@@ -253,12 +253,12 @@ TEST(SphVelocityGradient, FallsBackToZeroWithoutEnoughSupport) {
   EXPECT_EQ(lat.gradient(far)[0], kZero);
 
   // Three particles cannot span 3D; a fourth off their plane can, and then G is exact again.
-  FluidParticles few;
+  LiquidParticles few;
   const std::vector<Vec3> xs = {{0, 0, 0}, {0.2, 0, 0}, {0, 0.2, 0}, {0.05, 0.05, 0.2}};
   for (std::uint32_t j = 0; j < 4; ++j) few.add(xs[j], A * xs[j], 1.0, kRho0, j);
   const std::vector<Vec3> q = {{0.07, 0.06, 0.05}};
   std::vector<Mat3> g(1);
-  FluidParticles three = few;
+  LiquidParticles three = few;
   three.removeIf(std::vector<std::uint8_t>{0, 0, 0, 1});
   NeighbourSearch grid3({-1, -1, -1}, {1, 1, 1}, kH);
   grid3.build(three.position);
@@ -270,7 +270,7 @@ TEST(SphVelocityGradient, FallsBackToZeroWithoutEnoughSupport) {
   EXPECT_LT(maxAbsDifference(g[0], A), 1e-10);
 
   // A single layer of particles (the plane z = 0): L has rank 2, so no gradient.
-  FluidParticles sheet;
+  LiquidParticles sheet;
   std::uint32_t id = 0;
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j) {
@@ -290,16 +290,16 @@ TEST(SphVelocityGradient, RejectsBadArguments) {
   const Lattice lat(4, Mat3::Identity(), {});
   const std::vector<Vec3> pts = {{0.3, 0.3, 0.3}, {0.4, 0.4, 0.4}};
   std::vector<Mat3> short_out(1), out(2);
-  EXPECT_THROW(sphVelocityGradient(pts, lat.fluid, lat.grid, lat.kernel, short_out),
+  EXPECT_THROW(sphVelocityGradient(pts, lat.liquid, lat.grid, lat.kernel, short_out),
                std::invalid_argument);
   // A grid with a radius below h would silently miss neighbours.
   NeighbourSearch small({-1, -1, -1}, {2, 2, 2}, 0.5 * kH);
-  small.build(lat.fluid.position);
-  EXPECT_THROW(sphVelocityGradient(pts, lat.fluid, small, lat.kernel, out), std::invalid_argument);
+  small.build(lat.liquid.position);
+  EXPECT_THROW(sphVelocityGradient(pts, lat.liquid, small, lat.kernel, out), std::invalid_argument);
   // A grid built over other points.
   NeighbourSearch other({-1, -1, -1}, {2, 2, 2}, kH);
   other.build(pts);
-  EXPECT_THROW(sphVelocityGradient(pts, lat.fluid, other, lat.kernel, out), std::invalid_argument);
+  EXPECT_THROW(sphVelocityGradient(pts, lat.liquid, other, lat.kernel, out), std::invalid_argument);
 }
 
 // ---- vortex stretching ----

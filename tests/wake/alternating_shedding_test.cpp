@@ -76,7 +76,7 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
   Simulation sim(sheddingCylinder(), "wcsph", makeDefaultRegistry(), 1);
   for (int k = 0; k < 60; ++k) sim.step();
   SimulationState& s = sim.state();
-  s.fluid_grid.build(s.fluid.position);
+  s.liquid_grid.build(s.liquid.position);
   SeparationResult separation;
   detectSeparation(s, wakeState(s).parameters.critical_reynolds, separation);
   NeighbourLists scratch;

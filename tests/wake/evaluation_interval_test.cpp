@@ -31,11 +31,11 @@ double meanStaleness(int interval) {
     sim.step();
     if (step < 60 || wakeState(s).filaments.filamentCount() == 0) continue;
     std::vector<Vec3> points, stale;
-    for (std::size_t i = 0; i < s.fluid.size(); ++i)
-      if (wakeState(s).region.contains(s.fluid.position[i]) &&
-          squaredNorm(s.fluid.field(kInducedVelocity)[i]) > 0) {
-        points.push_back(s.fluid.position[i]);
-        stale.push_back(s.fluid.field(kInducedVelocity)[i]);
+    for (std::size_t i = 0; i < s.liquid.size(); ++i)
+      if (wakeState(s).region.contains(s.liquid.position[i]) &&
+          squaredNorm(s.liquid.field(kInducedVelocity)[i]) > 0) {
+        points.push_back(s.liquid.position[i]);
+        stale.push_back(s.liquid.field(kInducedVelocity)[i]);
       }
     std::vector<Vec3> fresh(points.size());
     inducedVelocity(wakeState(s).filaments, points, fresh);

@@ -1,4 +1,4 @@
-// Advection of filament vertices (METHOD.md section 7; WakeParameters::self_induction): vertices
+// Advection of filament nodes (METHOD.md section 7; WakeParameters::self_induction): nodes
 // move with the interpolated SPH velocity, plus the filaments' own induced velocity only when
 // self_induction is on ("rings then travel by themselves"). A ring (radius 0.3 m, 48 nodes,
 // Gamma = 0.05 m^2/s, delta = 0.05 m) sits in still liquid (0.05 m lattice, 1.2 m cube, zero
@@ -29,12 +29,12 @@ std::unique_ptr<SimulationState> ringInStillLiquid(bool self_induction) {
   for (int i = 0; i < 24; ++i)
     for (int j = 0; j < 24; ++j)
       for (int k = 0; k < 24; ++k)
-        s->fluid.add({-0.575 + 0.05 * i, -0.575 + 0.05 * j, -0.575 + 0.05 * k}, {}, 0.125, 1000.0,
-                     id++);
+        s->liquid.add({-0.575 + 0.05 * i, -0.575 + 0.05 * j, -0.575 + 0.05 * k}, {}, 0.125, 1000.0,
+                      id++);
   // One dry obstacle particle upstream defines Cv: x in [-2, 3], y and z in [-1, 1].
   s->boundary.add({-1.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}, 1);
   s->boundary.characteristic_length[0] = 1.0;
-  s->fluid_grid.build(s->fluid.position);
+  s->liquid_grid.build(s->liquid.position);
   WakeParameters& w = wakeState(*s).parameters;
   w.flow_velocity = {1.0, 0.0, 0.0};
   w.critical_reynolds = 1e12;

@@ -40,7 +40,7 @@ TEST(FilamentCheckpoint, ResumedRunIsBitIdentical) {
             wakeState(full.state()).filaments.nodeCount());
   EXPECT_EQ(storedColumn<double>(stored->columns, "next_emission_time"),
             std::vector<double>{wakeState(full.state()).next_emission_time});
-  EXPECT_EQ(c.liquidColumn<Vec3>("induced_velocity"), full.state().fluid.field(kInducedVelocity));
+  EXPECT_EQ(c.liquidColumn<Vec3>("induced_velocity"), full.state().liquid.field(kInducedVelocity));
 
   Simulation resumed(parseScene(nlohmann::json::parse(c.scene_document), c.scene_origin), c.variant,
                      makeDefaultRegistry(), 1);
@@ -65,12 +65,12 @@ TEST(FilamentCheckpoint, ResumedRunIsBitIdentical) {
   ASSERT_GT(a.time, 0.3);  // an emission event after the checkpoint
   ASSERT_EQ(a.step, b.step);
   EXPECT_EQ(a.time, b.time);
-  ASSERT_EQ(a.fluid.size(), b.fluid.size());
-  for (std::size_t i = 0; i < a.fluid.size(); ++i) {
-    ASSERT_EQ(a.fluid.id[i], b.fluid.id[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.position[i], b.fluid.position[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.velocity[i], b.fluid.velocity[i]) << "slot " << i;
-    ASSERT_EQ(a.fluid.field(kInducedVelocity)[i], b.fluid.field(kInducedVelocity)[i])
+  ASSERT_EQ(a.liquid.size(), b.liquid.size());
+  for (std::size_t i = 0; i < a.liquid.size(); ++i) {
+    ASSERT_EQ(a.liquid.id[i], b.liquid.id[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.position[i], b.liquid.position[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.velocity[i], b.liquid.velocity[i]) << "slot " << i;
+    ASSERT_EQ(a.liquid.field(kInducedVelocity)[i], b.liquid.field(kInducedVelocity)[i])
         << "slot " << i;
   }
   ASSERT_EQ(wakeState(a).filaments.filamentCount(), wakeState(b).filaments.filamentCount());

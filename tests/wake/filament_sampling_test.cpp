@@ -62,9 +62,9 @@ std::unique_ptr<SimulationState> halfSubmergedCylinder(WakeParameters::Ordering 
       for (int k = 0; k < 10; ++k) {
         const Vec3 x{-1.45 + kSpacing * i, -1.45 + kSpacing * j, 0.05 + kSpacing * k};
         if (std::hypot(x.x, x.y) < kRadius + 0.05) continue;
-        s->fluid.add(x, {1.0, 0.0, 0.0}, 1.0, 1000.0, id++);
+        s->liquid.add(x, {1.0, 0.0, 0.0}, 1.0, 1000.0, id++);
       }
-  s->fluid_grid.build(s->fluid.position);
+  s->liquid_grid.build(s->liquid.position);
   WakeParameters& w = wakeState(*s).parameters;
   w.flow_velocity = {1.0, 0.0, 0.0};
   w.section_half_width = kD0;
@@ -99,13 +99,13 @@ void expectOpenPolygon(const SimulationState& s, const SeparationResult& sep, st
   ASSERT_TRUE(std::binary_search(sep.points.begin(), sep.points.end(), side));
   const Vec3 xs = b.position[side];
 
-  // Brute-force oracle: section particles, beta, and the expected vertices.
+  // Brute-force oracle: section particles, beta, and the expected nodes.
   std::vector<Vec3> section;
   for (std::size_t k = 0; k < b.size(); ++k)
     if (std::abs(b.position[k].x - xs.x) < kD0) section.push_back(b.position[k]);
   double beta = -std::numeric_limits<double>::infinity();
   for (const Vec3& p : section)
-    for (const Vec3& x : s.fluid.position)
+    for (const Vec3& x : s.liquid.position)
       if (norm(x - p) < kH) beta = std::max(beta, x.z);
   EXPECT_NEAR(beta, 0.95, 1e-12);  // the top liquid layer touches the sides
   std::vector<Vec3> expected;
@@ -119,7 +119,7 @@ void expectOpenPolygon(const SimulationState& s, const SeparationResult& sep, st
   ASSERT_EQ(out.filamentCount(), 1u);
   const auto nodes = out.nodes(0);
   ASSERT_EQ(nodes.size(), expected.size());
-  // Every vertex is a section particle below beta (vertex_offset 0), each one exactly once.
+  // Every node is a section particle below beta (vertex_offset 0), each one exactly once.
   for (const Vec3& p : nodes) {
     EXPECT_LT(std::abs(p.x - xs.x), kD0);
     EXPECT_LT(p.z, beta);
@@ -174,8 +174,8 @@ INSTANTIATE_TEST_SUITE_P(Orderings, HalfSubmergedCylinder,
 // With thinning (node_spacing 0.25 m, as the scene loader's default max(delta, 2 d0) would give
 // for coarser sections): the nodes are a subset of the section particles below beta, s among
 // them, segments no longer than 0.25 m except the one switched-off jump across the top.
-// vertex_offset moves a vertex along the horizontal part of its wall normal only: the sides' 20
-// vertices move radially out by exactly the offset at their own height; the 9 on the bottom cap
+// vertex_offset moves a node along the horizontal part of its wall normal only: the sides' 20
+// nodes move radially out by exactly the offset at their own height; the 9 on the bottom cap
 // (normal -z) stay where they are instead of going into the floor.
 TEST(FilamentSampling, VertexOffsetIsHorizontalAndKeepsCapVerticesOnTheWall) {
   auto state = halfSubmergedCylinder(WakeParameters::Ordering::kAngle);
@@ -248,12 +248,12 @@ TEST(FilamentSampling, SectionParticlesAndSurfaceHeight) {
   std::vector<Vec3> points;
   for (const std::uint32_t k : section) points.push_back(s.boundary.position[k]);
   NeighbourLists scratch;
-  EXPECT_NEAR(sectionSurfaceHeight(points, s.fluid, s.fluid_grid, scratch), 0.95, 1e-12);
+  EXPECT_NEAR(sectionSurfaceHeight(points, s.liquid, s.liquid_grid, scratch), 0.95, 1e-12);
   // A dry section (only the top cap) has no surface.
   std::vector<Vec3> top;
   for (const Vec3& p : points)
     if (p.z > 1.9) top.push_back(p);
-  EXPECT_EQ(sectionSurfaceHeight(top, s.fluid, s.fluid_grid, scratch),
+  EXPECT_EQ(sectionSurfaceHeight(top, s.liquid, s.liquid_grid, scratch),
             -std::numeric_limits<double>::infinity());
   // Another body's particles in the same plane are not part of the section.
   s.boundary.add({0.0, 1.0, 0.5}, {0.0, 1.0, 0.0}, 2);

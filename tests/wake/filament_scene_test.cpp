@@ -4,7 +4,7 @@
 // starting at or after each k / f (k >= 1), none in between; the alive filaments' centroids stay
 // inside Cv; the per-step diagnostics match state.filaments; a filament moved out of Cv is
 // removed (by removeFilamentsOutside directly, and by the advection stage of the next step).
-// Second test: no vertex ever lies in the floor or in the cylinder (solid_constraint.h), and the
+// Second test: no node ever lies in the floor or in the cylinder (solid_constraint.h), and the
 // alive nodes never exceed element_budget x the liquid in Cv, the oldest filaments going first.
 #include <gtest/gtest.h>
 
@@ -106,8 +106,8 @@ TEST(FilamentScene, EmissionTimingRegionAndDiagnostics) {
 }
 
 // Steps the low-Re cylinder 250 times with the given element budget; checks the budget every
-// step; returns the lowest vertex z, the smallest distance from the cylinder's axis (radius
-// 0.5 m about x = 5, y = 4) of the vertices above its bottom cap, and the final node count and
+// step; returns the lowest node z, the smallest distance from the cylinder's axis (radius
+// 0.5 m about x = 5, y = 4) of the nodes above its bottom cap, and the final node count and
 // liquid in Cv.
 struct BudgetRun {
   double lowest = 1e9, closest = 1e9;
@@ -135,7 +135,7 @@ BudgetRun runWithBudget(double budget) {
     for (const Vec3& p : wakeState(s).filaments.nodes()) {
       r.lowest = std::min(r.lowest, p.z);
       // A section's bottom line lies on the cylinder's bottom cap (Fig. 3), which stands on the
-      // floor: those vertices stay in that contact face. Above it none may be inside.
+      // floor: those nodes stay in that contact face. Above it none may be inside.
       if (p.z > kAboveCap) r.closest = std::min(r.closest, std::hypot(p.x - 5.0, p.y - 4.0));
     }
   }
@@ -156,9 +156,9 @@ TEST(FilamentScene, VerticesStayOutOfSolidsAndWithinTheElementBudget) {
   EXPECT_GT(static_cast<double>(free.nodes),
             kBudget * static_cast<double>(bounded.liquid_in_region));  // the bound did bind
   EXPECT_GT(bounded.nodes, 0u);
-  // A vertex put back onto a sample's tangent plane (samples 0.125 m apart) lies inside the true
+  // A node put back onto a sample's tangent plane (samples 0.125 m apart) lies inside the true
   // circle by at most about the sagitta of half a spacing, (0.0625)^2 / (2 R) = 4 mm. Before the
-  // constraint, vertices sank into the floor and refinement put nodes on chords 6 cm inside.
+  // constraint, nodes sank into the floor and refinement put nodes on chords 6 cm inside.
   for (const BudgetRun& r : {bounded, free}) {
     EXPECT_GE(r.lowest, 0.0);
     EXPECT_GE(r.closest, 0.5 - 0.005);

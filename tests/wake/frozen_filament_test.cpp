@@ -73,17 +73,18 @@ VariantRegistry registryWith(const std::shared_ptr<FrozenRing>& ring) {
   VariantRegistry registry = makeDefaultRegistry();
   registry.add({"frozen_ring", "WCSPH + the induced velocity of a fixed ring (test only)",
                 [ring](SimulationState& state) {
+                  state.liquid.declare(kInducedVelocity);  // as every wake pipeline does
                   Pipeline p;
                   appendSphForceStages(p, state);
                   p.append({"frozen ring", TimingColumn::kTurbulentWakeSynthesis,
                             [ring](SimulationState& s) {
-                              removeInducedVelocity(s.fluid, ring->mode);
+                              removeInducedVelocity(s.liquid, ring->mode);
                               const InducedVelocityField field = [&](std::span<const Vec3> x,
                                                                      std::span<Vec3> u) {
                                 inducedVelocity(ring->ring, x, u);
                               };
                               const SuperpositionResult r =
-                                  addInducedVelocity(s.fluid, s.domain, field, ring->work, 0.0);
+                                  addInducedVelocity(s.liquid, s.domain, field, ring->work, 0.0);
                               ring->max_induced = std::max(ring->max_induced, r.max_induced_speed);
                             }});
                   appendSphIntegrationStages(p, state);
@@ -99,9 +100,9 @@ struct Speeds {
 };
 Speeds maxLiquidSpeed(const SimulationState& s) {
   Speeds out;
-  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
-    const Vec3& x = s.fluid.position[i];
-    const double v = norm(s.fluid.velocity[i]);
+  for (std::size_t i = 0; i < s.liquid.size(); ++i) {
+    const Vec3& x = s.liquid.position[i];
+    const double v = norm(s.liquid.velocity[i]);
     out.all = std::max(out.all, v);
     const double from_core = std::hypot(std::hypot(x.x - 0.25, x.y - 0.25) - 0.08, x.z - 0.15);
     if (from_core < 0.04) out.near_ring = std::max(out.near_ring, v);
@@ -117,11 +118,12 @@ struct AxisFlow {
 };
 AxisFlow axisFlow(const SimulationState& s) {
   AxisFlow out;
+  const std::vector<Vec3>* induced = s.liquid.find(kInducedVelocity);  // none for plain WCSPH
   int count = 0;
-  for (std::size_t i = 0; i < s.fluid.size(); ++i) {
-    if (norm(s.fluid.position[i] - Vec3{0.25, 0.25, 0.15}) > 0.04) continue;
-    out.total += s.fluid.velocity[i].z;
-    out.induced += s.fluid.field(kInducedVelocity)[i].z;
+  for (std::size_t i = 0; i < s.liquid.size(); ++i) {
+    if (norm(s.liquid.position[i] - Vec3{0.25, 0.25, 0.15}) > 0.04) continue;
+    out.total += s.liquid.velocity[i].z;
+    out.induced += induced ? (*induced)[i].z : 0.0;
     ++count;
   }
   if (count > 0) out.total /= count, out.induced /= count;
@@ -194,7 +196,7 @@ TEST(FrozenFilament, ReplaceStaysBoundedAccumulateGrows) {
 // u_i = u_of(i) (1: the velocity holds u in full; 0: none of it; the weight u^2 puts the measure
 // where the ring acts). 0 when u is 0 everywhere.
 template <typename FlowOf>
-double shareOf(const FluidParticles& f, FlowOf u_of) {
+double shareOf(const LiquidParticles& f, FlowOf u_of) {
   double vu = 0.0, uu = 0.0;
   for (std::size_t i = 0; i < f.size(); ++i) {
     const Vec3 u = u_of(i);
@@ -242,7 +244,7 @@ double keptShareAfter(int steps, const TankSetting& tank) {
   const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
   Simulation sim(openTank(tank), "frozen_ring", registryWith(ring), 2);
   for (int k = 0; k < steps; ++k) sim.step();
-  const FluidParticles& f = sim.state().fluid;
+  const LiquidParticles& f = sim.state().liquid;
   return shareOf(f, [&](std::size_t i) { return f.field(kInducedVelocity)[i]; });
 }
 
@@ -293,7 +295,7 @@ TEST(FrozenFilament, HeldRingKeepsItsFlowWithoutBackgroundPressure) {
 double resolvedShareAfter(int steps, const TankSetting& tank) {
   Simulation sim(openTank(tank), "wcsph", makeDefaultRegistry(), 2);
   const auto ring = makeRing(WakeParameters::Superposition::kReplace, resolvedRing());
-  FluidParticles& f = sim.state().fluid;
+  LiquidParticles& f = sim.state().liquid;
   std::vector<Vec3> u0(f.size());
   inducedVelocity(ring->ring, f.position, u0);
   std::vector<Vec3> u0_by_id(f.size());

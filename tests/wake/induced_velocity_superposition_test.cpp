@@ -15,8 +15,8 @@ namespace wake {
 namespace {
 
 // Particles 0 and 1 inside the region [-1, 1]^3, particle 2 outside.
-FluidParticles threeParticles() {
-  FluidParticles f;
+LiquidParticles threeParticles() {
+  LiquidParticles f;
   f.add({0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, 1.0, 1000.0, 0);
   f.add({0.5, 0.0, 0.0}, {0.0, 1.0, 0.0}, 1.0, 1000.0, 1);
   f.add({2.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0, 1000.0, 2);
@@ -35,7 +35,7 @@ void fieldB(std::span<const Vec3> x, std::span<Vec3> u) {
 }
 
 TEST(InducedVelocitySuperposition, ReplaceTakesLastStepsPartOut) {
-  FluidParticles f = threeParticles();
+  LiquidParticles f = threeParticles();
   const std::vector<Vec3> sph = f.velocity;
   SuperpositionWork work;
   removeInducedVelocity(f, WakeParameters::Superposition::kReplace);
@@ -78,7 +78,7 @@ TEST(InducedVelocitySuperposition, ReplaceTakesLastStepsPartOut) {
 }
 
 TEST(InducedVelocitySuperposition, AccumulateAddsEveryStep) {
-  FluidParticles f = threeParticles();
+  LiquidParticles f = threeParticles();
   const std::vector<Vec3> sph = f.velocity;
   SuperpositionWork work;
   removeInducedVelocity(f, WakeParameters::Superposition::kAccumulate);

@@ -43,24 +43,25 @@ TEST(RegionTaper, ClosedFormOnEachHorizontalAxis) {
 }
 
 TEST(RegionTaper, SuperpositionAddsTheTaperedField) {
-  FluidParticles fluid;
+  LiquidParticles liquid;
   std::uint32_t id = 0;
-  for (const double x : {0.2, 1.0, 5.0, 9.9, 11.0}) fluid.add({x, 0.0, 0.0}, {}, 1.0, 1000.0, id++);
-  fluid.declare(kInducedVelocity);
+  for (const double x : {0.2, 1.0, 5.0, 9.9, 11.0})
+    liquid.add({x, 0.0, 0.0}, {}, 1.0, 1000.0, id++);
+  liquid.declare(kInducedVelocity);
   const InducedVelocityField field = [](std::span<const Vec3> x, std::span<Vec3> u) {
     for (std::size_t i = 0; i < x.size(); ++i) u[i] = {0.0, 2.0, 0.0};
   };
   SuperpositionWork work;
-  const SuperpositionResult r = addInducedVelocity(fluid, kRegion, field, work, 0.8);
+  const SuperpositionResult r = addInducedVelocity(liquid, kRegion, field, work, 0.8);
   EXPECT_EQ(r.liquid_in_region, 4u);
   const double q = 0.2 / 0.8;
-  EXPECT_NEAR(fluid.velocity[0].y, 2.0 * q * q * (3.0 - 2.0 * q), 1e-15);
-  EXPECT_EQ(fluid.velocity[1].y, 2.0);
-  EXPECT_EQ(fluid.velocity[2].y, 2.0);
-  EXPECT_NEAR(fluid.field(kInducedVelocity)[3].y, 2.0 * 0.125 * 0.125 * (3.0 - 0.25), 1e-14);
-  EXPECT_EQ(fluid.velocity[4].y, 0.0);  // outside Cv
+  EXPECT_NEAR(liquid.velocity[0].y, 2.0 * q * q * (3.0 - 2.0 * q), 1e-15);
+  EXPECT_EQ(liquid.velocity[1].y, 2.0);
+  EXPECT_EQ(liquid.velocity[2].y, 2.0);
+  EXPECT_NEAR(liquid.field(kInducedVelocity)[3].y, 2.0 * 0.125 * 0.125 * (3.0 - 0.25), 1e-14);
+  EXPECT_EQ(liquid.velocity[4].y, 0.0);  // outside Cv
   for (std::size_t i = 0; i < 4; ++i)
-    EXPECT_EQ(fluid.velocity[i].y, fluid.field(kInducedVelocity)[i].y);
+    EXPECT_EQ(liquid.velocity[i].y, liquid.field(kInducedVelocity)[i].y);
   EXPECT_EQ(r.max_induced_speed, 2.0);
 }
 

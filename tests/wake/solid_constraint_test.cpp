@@ -1,4 +1,4 @@
-// Filament vertices and vortex particles are kept out of solids (wake/solid_constraint.h).
+// Filament nodes and vortex particles are kept out of solids (wake/solid_constraint.h).
 // Hand-built state: a tank floor at z =
 // 0 (walls only below, every other face open) and a vertical cylinder obstacle of radius R = 0.5 m
 // at the origin, sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing
@@ -135,9 +135,9 @@ std::unique_ptr<SimulationState> stillLiquidPushedDown() {
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 16; ++j)
       for (int k = 0; k < 10; ++k)
-        s->fluid.add({-0.75 + 0.1 * i, -0.75 + 0.1 * j, 0.05 + 0.1 * k}, {}, 1.0, 1000.0, id++);
-  s->fluid.declare(kInducedVelocity).assign(s->fluid.size(), Vec3{0.0, 0.0, 1.0});
-  s->fluid_grid.build(s->fluid.position);
+        s->liquid.add({-0.75 + 0.1 * i, -0.75 + 0.1 * j, 0.05 + 0.1 * k}, {}, 1.0, 1000.0, id++);
+  s->liquid.declare(kInducedVelocity).assign(s->liquid.size(), Vec3{0.0, 0.0, 1.0});
+  s->liquid_grid.build(s->liquid.position);
   wakeState(*s).region = box;
   wakeState(*s).parameters.core_radius = 0.05;
   s->dt = 0.1;

@@ -45,7 +45,7 @@ SceneConfig quickCylinder(double opening_angle) {
 
 std::vector<Vec3> liquidInRegion(const SimulationState& s) {
   std::vector<Vec3> points;
-  for (const Vec3& x : s.fluid.position)
+  for (const Vec3& x : s.liquid.position)
     if (wakeState(s).region.contains(x)) points.push_back(x);
   return points;
 }
@@ -105,10 +105,10 @@ TEST(TreeSummationOnWake, SceneKeySelectsTheTree) {
   const WakeStages stages = makeFilamentWakeStages();
   stages.synthesis.run(s);
   std::vector<Vec3> points, carried;
-  for (std::size_t i = 0; i < s.fluid.size(); ++i)
-    if (wakeState(s).region.contains(s.fluid.position[i])) {
-      points.push_back(s.fluid.position[i]);
-      carried.push_back(s.fluid.field(kInducedVelocity)[i]);
+  for (std::size_t i = 0; i < s.liquid.size(); ++i)
+    if (wakeState(s).region.contains(s.liquid.position[i])) {
+      points.push_back(s.liquid.position[i]);
+      carried.push_back(s.liquid.field(kInducedVelocity)[i]);
     }
   ASSERT_GT(points.size(), 100u);
   std::vector<Vec3> tree(points.size()), direct(points.size());

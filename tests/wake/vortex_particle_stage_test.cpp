@@ -36,7 +36,7 @@ TEST(VortexParticleStage, OneEventMatchesBruteForce) {
   Simulation sim(cylinder(5.0), "vortex_particle", makeDefaultRegistry(), 1);
   for (int k = 0; k < 30; ++k) sim.step();
   SimulationState& s = sim.state();
-  s.fluid_grid.build(s.fluid.position);
+  s.liquid_grid.build(s.liquid.position);
   SeparationResult sep;
   detectSeparation(s, wakeState(s).parameters.critical_reynolds, sep);
   ASSERT_GT(sep.points.size(), 10u);
@@ -54,8 +54,8 @@ TEST(VortexParticleStage, OneEventMatchesBruteForce) {
   for (const std::uint32_t b : sep.points) {
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t j = 0;
-    for (std::uint32_t i = 0; i < s.fluid.size(); ++i) {
-      const double d2 = squaredNorm(s.fluid.position[i] - s.boundary.position[b]);
+    for (std::uint32_t i = 0; i < s.liquid.size(); ++i) {
+      const double d2 = squaredNorm(s.liquid.position[i] - s.boundary.position[b]);
       if (d2 < best) best = d2, j = i;
     }
     ASSERT_LT(std::sqrt(best), s.kernel.supportRadius());  // wetted points have liquid within h

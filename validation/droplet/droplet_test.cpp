@@ -49,20 +49,20 @@ nlohmann::json dropletScene(double sigma, double sound, double alpha, const char
 }
 
 // Keeps the lattice particles with |x| < radius and renumbers them.
-void cutBall(FluidParticles& f, double radius) {
+void cutBall(LiquidParticles& f, double radius) {
   std::vector<std::uint8_t> remove(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) remove[i] = norm(f.position[i]) < radius ? 0 : 1;
   f.removeIf(remove);
   for (std::size_t i = 0; i < f.size(); ++i) f.id[i] = static_cast<std::uint32_t>(i);
 }
 
-Vec3 centroid(const FluidParticles& f) {
+Vec3 centroid(const LiquidParticles& f) {
   Vec3 c{};
   for (const Vec3& x : f.position) c += x;
   return c / static_cast<double>(f.size());
 }
 
-double kineticEnergy(const FluidParticles& f) {
+double kineticEnergy(const LiquidParticles& f) {
   double e = 0.0;
   for (std::size_t i = 0; i < f.size(); ++i) e += 0.5 * f.mass[i] * squaredNorm(f.velocity[i]);
   return e;
@@ -70,7 +70,7 @@ double kineticEnergy(const FluidParticles& f) {
 
 double volumeRadius(const SimulationState& s) {
   double mass = 0.0;
-  for (double m : s.fluid.mass) mass += m;
+  for (double m : s.liquid.mass) mass += m;
   return std::cbrt(3.0 * mass / (4.0 * std::numbers::pi * s.sph.rest_density));
 }
 
@@ -89,8 +89,8 @@ TEST(Droplet, LaplacePressureJump) {
         parseScene(dropletScene(sigma, 2.0, 0.5, curvature, k.delta_scale, k.clamp), "droplet"),
         "wcsph_st", makeDefaultRegistry(), 1);
     ASSERT_TRUE(sim.pipeline().has("surface tension"));
-    cutBall(sim.state().fluid, 8.0 * kSpacing);
-    const FluidParticles& f = sim.state().fluid;
+    cutBall(sim.state().liquid, 8.0 * kSpacing);
+    const LiquidParticles& f = sim.state().liquid;
     const double radius = volumeRadius(sim.state()), exact = 2.0 * sigma / radius;
     double sum = 0.0;
     int samples = 0;
@@ -124,8 +124,8 @@ TEST(Droplet, StableForTenThousandSteps) {
   const double sigma = 0.0728;
   Simulation sim(parseScene(dropletScene(sigma, 2.0, 0.05, "tangential"), "droplet"), "wcsph_st",
                  makeDefaultRegistry(), 1);
-  cutBall(sim.state().fluid, 7.0 * kSpacing);
-  const FluidParticles& f = sim.state().fluid;
+  cutBall(sim.state().liquid, 7.0 * kSpacing);
+  const LiquidParticles& f = sim.state().liquid;
   const std::size_t count = f.size();
   const double radius = volumeRadius(sim.state());
   const double surface_energy = sigma * 4.0 * std::numbers::pi * radius * radius;

@@ -62,7 +62,7 @@ TEST_P(HydrostaticTank, SettlesToHydrostaticPressurePerLayer) {
   const LiquidBlock block = scene.liquid_blocks.at(0);
   const double area = (block.max.x - block.min.x) * (block.max.y - block.min.y);
   Simulation sim(scene, "wcsph", makeDefaultRegistry(), 2);
-  const FluidParticles& f = sim.state().fluid;
+  const LiquidParticles& f = sim.state().liquid;
 
   // Layer of each particle by id, from the initial lattice.
   std::vector<int> layer_of_id(f.size());

@@ -1,4 +1,4 @@
-#include "core/fluid_particles.h"
+#include "core/liquid_particles.h"
 
 #include <cassert>
 #include <initializer_list>
@@ -8,7 +8,7 @@
 
 namespace wake {
 
-void FluidParticles::checkNotSphName(std::string_view name) {
+void LiquidParticles::checkNotSphName(std::string_view name) {
   for (const FieldInfo& sph : {liquid_field::kId, liquid_field::kPosition, liquid_field::kVelocity,
                                liquid_field::kAcceleration, liquid_field::kMass,
                                liquid_field::kDensity, liquid_field::kPressure})
@@ -17,12 +17,12 @@ void FluidParticles::checkNotSphName(std::string_view name) {
                              "', which is an SPH field's name");
 }
 
-std::logic_error FluidParticles::undeclared(std::string_view name) {
+std::logic_error LiquidParticles::undeclared(std::string_view name) {
   return std::logic_error("no stage declared the liquid field '" + std::string(name) + "'");
 }
 
-void FluidParticles::add(const Vec3& x, const Vec3& v, double m, double rho,
-                         std::uint32_t particle_id) {
+void LiquidParticles::add(const Vec3& x, const Vec3& v, double m, double rho,
+                          std::uint32_t particle_id) {
   position.push_back(x);
   velocity.push_back(v);
   acceleration.push_back({});
@@ -33,12 +33,12 @@ void FluidParticles::add(const Vec3& x, const Vec3& v, double m, double rho,
   attached.appendZeroRow();
 }
 
-void FluidParticles::permute(std::span<const std::uint32_t> order) {
+void LiquidParticles::permute(std::span<const std::uint32_t> order) {
   assert(order.size() == size());
   forEachColumn(*this, [&](const FieldInfo&, auto& column) { permuteField(column, order); });
 }
 
-void FluidParticles::removeIf(std::span<const std::uint8_t> remove) {
+void LiquidParticles::removeIf(std::span<const std::uint8_t> remove) {
   assert(remove.size() == size());
   forEachColumn(*this, [&](const FieldInfo&, auto& column) { compactField(column, remove); });
 }

@@ -20,7 +20,7 @@
 
 namespace wake {
 
-struct FluidParticles {
+struct LiquidParticles {
   std::vector<Vec3> position;      // m
   std::vector<Vec3> velocity;      // m/s
   std::vector<Vec3> acceleration;  // m/s^2, rebuilt every step
@@ -69,7 +69,7 @@ struct FluidParticles {
   }
 
   // Calls f(info, column) for every field: the SPH fields in a fixed order, then the declared
-  // ones in declaration order. `Self` is FluidParticles or const FluidParticles; `column` is a
+  // ones in declaration order. `Self` is LiquidParticles or const LiquidParticles; `column` is a
   // (const) std::vector<T>& of the field's value type.
   template <class Self, class F>
   static void forEachColumn(Self& self, F&& f);
@@ -93,7 +93,7 @@ inline constexpr FieldInfo kPressure{"pressure", "Pa", "equation of state pressu
 }  // namespace liquid_field
 
 template <class Self, class F>
-void FluidParticles::forEachColumn(Self& self, F&& f) {
+void LiquidParticles::forEachColumn(Self& self, F&& f) {
   f(liquid_field::kId, self.id);
   f(liquid_field::kPosition, self.position);
   f(liquid_field::kVelocity, self.velocity);
