@@ -325,15 +325,23 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
                           std::to_string(state.boundary.size()));
   if (c.channel.has_value() != state.channel.has_value())
     throw CheckpointError("the checkpoint and its scene disagree on the open channel");
-  // The liquid fields and the group names are checked first; an element group checks its own
-  // columns as it restores them.
+  // Restored into a copy: a field or group that does not fit leaves `state` as it was.
+  SimulationState next = state;
+  next.step = c.step;
+  next.time = c.time;
+  next.dt = c.dt;
+  next.stats = c.stats;
+  const std::size_t n = c.liquid.empty() ? 0 : rowsOf(c.liquid.front().values);
   std::size_t declared = 0;
-  LiquidParticles::forEachColumn(state.liquid, [&](const FieldInfo& info, const auto& column) {
+  LiquidParticles::forEachColumn(next.liquid, [&](const FieldInfo& info, auto& column) {
     using T = typename std::remove_cvref_t<decltype(column)>::value_type;
-    if (!info.has(kInCheckpoint)) return;
+    if (!info.has(kInCheckpoint)) {
+      column.assign(n, T{});  // a field the checkpoint need not hold starts from zero
+      return;
+    }
     ++declared;
     try {
-      c.liquidColumn<T>(info.name);
+      column = c.liquidColumn<T>(info.name);
     } catch (const std::invalid_argument& e) {
       throw CheckpointError("the checkpoint does not fit variant " + c.variant +
                             ": liquid field '" + std::string(info.name) + "': " + e.what());
@@ -343,46 +351,27 @@ void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {
     throw CheckpointError("the checkpoint holds " + std::to_string(c.liquid.size()) +
                           " liquid fields, variant " + c.variant + " declares " +
                           std::to_string(declared));
-  std::size_t groups = 0;
-  for (const ElementGroup& group : state.fields.groups())
-    if (group.restore) {
-      ++groups;
-      if (!c.group(group.name))
-        throw CheckpointError("the checkpoint has no element group '" + group.name + "'");
-    }
-  if (groups != c.groups.size())
-    throw CheckpointError("the checkpoint holds " + std::to_string(c.groups.size()) +
-                          " element groups, variant " + c.variant + " declares " +
-                          std::to_string(groups));
-
-  // Restored into a copy, so that a group whose columns do not fit leaves `state` as it was.
-  SimulationState next = state;
-  next.step = c.step;
-  next.time = c.time;
-  next.dt = c.dt;
-  next.stats = c.stats;
-  const std::size_t n = c.liquid.empty() ? 0 : rowsOf(c.liquid.front().values);
-  LiquidParticles::forEachColumn(next.liquid, [&](const FieldInfo& info, auto& column) {
-    using T = typename std::remove_cvref_t<decltype(column)>::value_type;
-    if (info.has(kInCheckpoint)) {
-      column = c.liquidColumn<T>(info.name);
-    } else {
-      column.assign(n, T{});  // a field the checkpoint need not hold starts from zero
-    }
-  });
   next.boundary.position = c.boundary_position;
   next.boundary.velocity = c.boundary_velocity;
   next.boundary.volume = c.boundary_volume;
   next.boundary.psi = c.boundary_psi;
   next.channel = c.channel;
+  std::size_t groups = 0;
   for (const ElementGroup& group : state.fields.groups()) {
     if (!group.restore) continue;
+    ++groups;
+    const StoredGroup* stored = c.group(group.name);
+    if (!stored) throw CheckpointError("the checkpoint has no element group '" + group.name + "'");
     try {
-      group.restore(next, c.group(group.name)->columns);
+      group.restore(next, stored->columns);
     } catch (const std::invalid_argument& e) {
       throw CheckpointError("damaged checkpoint: element group '" + group.name + "': " + e.what());
     }
   }
+  if (groups != c.groups.size())
+    throw CheckpointError("the checkpoint holds " + std::to_string(c.groups.size()) +
+                          " element groups, variant " + c.variant + " declares " +
+                          std::to_string(groups));
   state = std::move(next);
   // The boundary grid was built for the initial positions: rebuild it before the first step.
   state.boundary_moved = true;

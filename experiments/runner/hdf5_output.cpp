@@ -280,8 +280,10 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
   writeStringAttribute(root, "status", "running");
   writeStringAttribute(root, "message", "");
 
+  impl_->counters = counterNames(state);
+  const auto columns = stepRow(StepRecord{}, impl_->counters);
   std::vector<std::string> step_columns;
-  for (const auto& c : stepRow(StepRecord{}, counterNames(state))) step_columns.push_back(c.first);
+  for (const auto& c : columns) step_columns.push_back(c.first);
   checkUniqueNames(state, step_columns);
 
   H5::Group params = f.createGroup("/parameters");
@@ -304,8 +306,6 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
 
   impl_->frames = f.createGroup("/frames");
   impl_->steps = f.createGroup("/steps");
-  impl_->counters = counterNames(state);
-  const auto columns = stepRow(StepRecord{}, impl_->counters);
   for (const auto& c : columns) impl_->columns.emplace_back(impl_->steps, c.first, 1);
   impl_->pending_columns.resize(columns.size());
   impl_->stage_count = names.size();
