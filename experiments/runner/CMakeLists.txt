@@ -14,6 +14,7 @@ add_library(wake_runner STATIC
   progress_line.cpp
   run_loop.cpp
   checkpoint.cpp
+  output_paths.cpp
 )
 add_dependencies(wake_runner wake_build_info)
 target_include_directories(wake_runner PUBLIC ${CMAKE_SOURCE_DIR}/experiments

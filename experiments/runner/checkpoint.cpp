@@ -1,5 +1,7 @@
 #include "runner/checkpoint.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -232,6 +234,26 @@ Checkpoint checkpointOf(const std::string& payload, const std::string& path) {
   return c;
 }
 
+// A checkpoint with a good hash can still hold values no run has (written by another tool, or
+// edited and re-hashed): the run loop would start from them, so each is checked.
+void requireUsableValues(const Checkpoint& c, const std::string& path) {
+  auto refuse = [&](const std::string& what, double value, const std::string& allowed) {
+    char v[64];
+    std::snprintf(v, sizeof v, "%.17g", value);
+    throw CheckpointError(path + ": unusable checkpoint: " + what + " = " + v +
+                          " (allowed: " + allowed + ")");
+  };
+  if (!(c.threads >= 1 && c.threads <= kMaxThreads))
+    refuse("threads", c.threads, "an integer in [1, " + std::to_string(kMaxThreads) + "]");
+  if (c.step < 0) refuse("step", static_cast<double>(c.step), "an integer in [0, inf)");
+  if (!(std::isfinite(c.time) && c.time >= 0.0)) refuse("time", c.time, "[0, inf) s");
+  if (!(std::isfinite(c.dt) && c.dt >= 0.0)) refuse("dt", c.dt, "[0, inf) s");
+  if (!(std::isfinite(c.output_interval) && c.output_interval > 0.0))
+    refuse("output interval", c.output_interval, "(0, inf) s");
+  if (!(std::isfinite(c.next_output) && c.next_output >= 0.0))
+    refuse("next frame time", c.next_output, "[0, inf) s");
+}
+
 }  // namespace
 
 Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double next_output) {
@@ -270,9 +292,10 @@ Checkpoint makeCheckpoint(const Simulation& sim, double output_interval, double 
   return c;
 }
 
-void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+namespace {
+
+void writeAndRename(const std::string& path, const std::string& tmp, const Checkpoint& c) {
   const std::string payload = payloadOf(c);
-  const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(tmp + ": cannot be opened for writing");
@@ -289,7 +312,22 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
   }
   // rename() replaces the old checkpoint atomically on POSIX file systems.
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot rename " + tmp + " over it");
+    throw std::runtime_error(path + ": cannot rename " + tmp + " over it (" + std::strerror(errno) +
+                             ")");
+}
+
+}  // namespace
+
+void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+  const std::string tmp = path + ".tmp";
+  try {
+    writeAndRename(path, tmp, c);
+  } catch (...) {
+    // A failed write leaves the previous checkpoint, and no half-written file beside it.
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(tmp, ec)) std::filesystem::remove(tmp, ec);
+    throw;
+  }
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
@@ -315,7 +353,9 @@ Checkpoint readCheckpoint(const std::string& path) {
                           std::to_string(size));
   const std::string payload = bytes.substr(kHeaderSize);
   if (fnv1a(payload) != hash) throw CheckpointError(path + ": damaged checkpoint: hash mismatch");
-  return checkpointOf(payload, path);
+  Checkpoint c = checkpointOf(payload, path);
+  requireUsableValues(c, path);
+  return c;
 }
 
 void restoreCheckpoint(const Checkpoint& c, SimulationState& state) {

@@ -205,14 +205,46 @@ std::vector<std::string> counterNames(const SimulationState& state) {
   return names;
 }
 
+// FNV-1a (64 bit) of the resolved scene's compact dump, as 16 hex digits: what a resume compares.
+std::string sceneHash(const SceneConfig& scene) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : scene.resolved.dump()) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+// A resume may append only to the file of the run it continues: the same resolved scene (every
+// value, defaults included), not merely the same name. Files without a hash compare the text.
+void requireSameScene(const H5::Group& root, const H5::H5File& f, const SceneConfig& scene) {
+  const std::string want = sceneHash(scene);
+  std::string have;
+  if (root.attrExists("scene_hash")) {
+    have = readStringAttribute(root, "scene_hash");
+    if (have == want) return;
+  }
+  const std::string text = readStringAttribute(f.openGroup("/parameters"), "scene_json");
+  const nlohmann::json stored = nlohmann::json::parse(text, nullptr, false);
+  if (have.empty() && stored == scene.resolved) return;
+  const nlohmann::json patch = nlohmann::json::diff(stored, scene.resolved);
+  const std::string first = patch.empty() ? "" : patch.front().value("path", std::string());
+  throw std::runtime_error(
+      "holds another scene: its resolved scene (hash " +
+      (have.empty() ? std::string("none") : have) + ") differs from the checkpoint's (hash " +
+      want + ")" + (first.empty() ? "" : ", first at " + first) + ": give --out a new file");
+}
+
+}  // namespace
+
 std::string xdmfPathFor(const std::string& h5_path) {
   const auto dot = h5_path.rfind('.');
   const auto slash = h5_path.rfind('/');
   const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
   return (has_ext ? h5_path.substr(0, dot) : h5_path) + ".xmf";
 }
-
-}  // namespace
 
 struct Hdf5Output::Impl {
   std::string path;
@@ -263,6 +295,7 @@ void Hdf5Output::create(const Simulation& sim, const std::string& command_line) 
   writeStringAttribute(root, "variant", sim.variant());
   writeStringAttribute(root, "scene_name", sim.scene().name);
   writeStringAttribute(root, "scene_file", sim.scene().file);
+  writeStringAttribute(root, "scene_hash", sceneHash(sim.scene()));
   writeStringAttribute(root, "command_line", command_line);
   writeScalarAttribute(root, "threads", H5::PredType::NATIVE_INT, sim.threads());
   writeScalarAttribute(root, "seed", H5::PredType::NATIVE_UINT64, sim.scene().seed);
@@ -329,6 +362,7 @@ void Hdf5Output::reopen(const Simulation& sim, const std::string& command_line) 
       throw std::runtime_error("holds another run (format " + format + ", scene " + scene +
                                ", variant " + variant + ", " + std::to_string(boundary) +
                                " boundary particles): give --out a new file");
+    requireSameScene(root, f, sim.scene());
 
     // Everything is checked before anything is changed: a refused file stays as it was.
     impl_->steps = f.openGroup("/steps");

@@ -3,7 +3,10 @@
 // Layout (N liquid particles in a frame, B boundary particles, S steps, K pipeline stages):
 //   /                      attrs: format, code_version, build_type, build_flags, compiler,
 //                          variant, scene_name, scene_file, threads, seed, command_line,
-//                          status ("running", "completed", "fault", "interrupted"), message
+//                          scene_hash (FNV-1a of the resolved scene, 16 hex digits: a resume
+//                          appends only to a file of the same hash), status ("running",
+//                          "completed", "fault", "interrupted", "failed": stopped by an
+//                          error, the message says which), message
 //   /parameters            attr scene_json: every scene value used, defaults included
 //   /pipeline              attrs stage_names, stage_columns (K strings each)
 //   /boundary/positions    (B, 3) m        /boundary/normals (B, 3)   /boundary/volume (B,) m^3
@@ -53,6 +56,9 @@ namespace wake {
 
 class Simulation;
 struct SimulationState;
+
+// The XDMF sidecar's path of an output: the extension replaced by ".xmf" (or ".xmf" appended).
+std::string xdmfPathFor(const std::string& h5_path);
 
 enum class OutputMode { kCreate, kAppend };
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
+#include <utility>
 
 #include "runner/scene_error.h"
 
@@ -20,7 +22,110 @@ std::string typeName(const nlohmann::json& v) {
   return v.type_name();
 }
 
+// The parser callback that refuses duplicate keys and deep nesting while the document is read,
+// before any deep value exists. It tracks the dotted path of the value being read for messages.
+class DocumentChecker {
+ public:
+  explicit DocumentChecker(std::string file) : file_(std::move(file)) {}
+
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        countElement();
+        if (levels_.size() >= static_cast<std::size_t>(kMaxSceneDepth))
+          throw SceneError(file_, path(),
+                           "nests deeper than " + std::to_string(kMaxSceneDepth) +
+                               " levels of objects and arrays (allowed: at most " +
+                               std::to_string(kMaxSceneDepth) + ")");
+        levels_.push_back({event == Event::array_start, 0, "", {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        levels_.pop_back();
+        break;
+      case Event::key: {
+        Level& level = levels_.back();
+        level.key = parsed.get<std::string>();
+        if (!level.keys.insert(level.key).second)
+          throw SceneError(file_, path(),
+                           "is given twice in one object (allowed: each key once; the JSON "
+                           "reader would keep only the last silently)");
+        break;
+      }
+      case Event::value:
+        countElement();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    std::size_t elements;  // arrays: elements started so far
+    std::string key;       // objects: the key being read
+    std::set<std::string> keys;
+  };
+
+  void countElement() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().elements;
+  }
+  // The dotted key of the value being read, as the scene messages name keys ("a.b[2].c").
+  std::string path() const {
+    std::string p;
+    for (const Level& l : levels_) {
+      if (l.array) {
+        p.append("[").append(std::to_string(l.elements == 0 ? 0 : l.elements - 1)).append("]");
+      } else if (!l.key.empty()) {
+        p.append(p.empty() ? "" : ".").append(l.key);
+      }
+    }
+    return p.empty() ? "<top>" : p;
+  }
+
+  std::string file_;
+  std::vector<Level> levels_;
+};
+
+template <class Input>
+nlohmann::json parseChecked(Input&& input, const std::string& file) {
+  try {
+    return nlohmann::json::parse(std::forward<Input>(input), DocumentChecker(file),
+                                 /*allow_exceptions=*/true, /*ignore_comments=*/true);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SceneError(file, "<file>", std::string("is not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. out_of_range 406: a number beyond double range such as 1e400.
+    throw SceneError(file, "<file>", std::string("is not usable JSON: ") + e.what());
+  }
+}
+
 }  // namespace
+
+nlohmann::json parseSceneDocument(std::istream& in, const std::string& file) {
+  return parseChecked(in, file);
+}
+
+nlohmann::json parseSceneDocument(const std::string& text, const std::string& file) {
+  return parseChecked(text, file);
+}
+
+void requireSceneDepth(const nlohmann::json& document, const std::string& file) {
+  std::vector<std::pair<const nlohmann::json*, int>> pending = {{&document, 1}};
+  while (!pending.empty()) {
+    const auto [value, depth] = pending.back();
+    pending.pop_back();
+    if (!value->is_structured()) continue;
+    if (depth > kMaxSceneDepth)
+      throw SceneError(file, "<top>",
+                       "nests deeper than " + std::to_string(kMaxSceneDepth) +
+                           " levels of objects and arrays (allowed: at most " +
+                           std::to_string(kMaxSceneDepth) + ")");
+    for (const nlohmann::json& child : *value) pending.emplace_back(&child, depth + 1);
+  }
+}
 
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;

@@ -3,6 +3,7 @@
 // values actually used, defaults included, are collected so the output can record them all.
 #pragma once
 
+#include <istream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,21 @@ struct Range {
   bool contains(double v) const;
   std::string describe() const;  // e.g. "(0, inf)"
 };
+
+// Deeper than any scene needs (they nest 4-5 levels); a bound, because copying and comparing a
+// JSON value recurse once per level and a document nested 150,000 deep overflows the stack.
+constexpr int kMaxSceneDepth = 64;
+
+// Parses a scene document (comments allowed). Throws SceneError for invalid JSON (key '<file>'),
+// a number beyond double range, a key given twice in one object (naming the key: the JSON
+// standard leaves the meaning open and nlohmann keeps the last one silently) and nesting deeper
+// than kMaxSceneDepth (naming the key where it happens).
+nlohmann::json parseSceneDocument(std::istream& in, const std::string& file);
+nlohmann::json parseSceneDocument(const std::string& text, const std::string& file);
+
+// Throws SceneError (key '<top>') if `document` nests deeper than kMaxSceneDepth; walks it
+// without recursion, so it is safe on any document built in memory.
+void requireSceneDepth(const nlohmann::json& document, const std::string& file);
 
 // Edit distance, for "did you mean" suggestions.
 std::size_t editDistance(const std::string& a, const std::string& b);

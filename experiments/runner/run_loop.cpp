@@ -1,6 +1,7 @@
 #include "runner/run_loop.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "core/fault_check.h"
@@ -36,36 +37,36 @@ bool finished(const SimulationState& s, const RunLimits& limits) {
   return s.time >= limits.end_time - 1e-9;
 }
 
-}  // namespace
-
-std::string statusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::kCompleted:
-      return "completed";
-    case RunStatus::kFault:
-      return "fault";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
+// The first frame time after `time`, advancing `next_output` by whole intervals. An interval far
+// below the step would take one addition per interval: the whole intervals short of the target
+// are added in one jump, so this takes at most a few additions whatever the interval (and the
+// same additions as one at a time when the interval is at least the step, the usual case).
+double nextFrameTime(double next_output, double time, double interval) {
+  const double target = time + 1e-12;
+  if (next_output > target) return next_output;
+  // An interval that rounds away next to the target would never get past it: frame every step.
+  if (!(target + interval > target)) return std::nextafter(target, INFINITY);
+  const double skip = std::floor((target - next_output) / interval);
+  if (skip > 2.0) next_output += (skip - 2.0) * interval;
+  while (next_output <= target) next_output += interval;
+  return next_output;
 }
 
-RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limits,
-                        const std::atomic<bool>* stop_requested) {
+// The run stops on an error: the file says so with the reason before the error goes on.
+void markFailed(Hdf5Output& out, const std::string& reason) {
+  try {
+    out.setStatus("failed", reason);
+  } catch (...) {
+    // The file itself is what failed; the caller reports the error.
+  }
+}
+
+template <class Checkpointer>
+void stepUntilDone(Simulation& sim, Hdf5Output& out, const RunLimits& limits,
+                   const std::atomic<bool>* stop_requested, ProgressLine& progress,
+                   RunResult& result, double& next_output, const Checkpointer& checkpoint) {
   using Clock = std::chrono::steady_clock;
   SimulationState& state = sim.state();
-  ProgressLine progress(stderr, limits.progress, limits.steps, limits.end_time);
-  RunResult result;
-  const std::int64_t first_step = state.step;
-  if (out.frameCount() == 0) out.writeFrame(sim);
-  double next_output =
-      limits.next_output > 0.0 ? limits.next_output : state.time + limits.output_interval;
-  // The step rows go to the file first, so the output holds every row up to the checkpoint.
-  auto checkpoint = [&] {
-    out.flush();
-    writeCheckpoint(limits.checkpoint_path,
-                    makeCheckpoint(sim, limits.output_interval, next_output));
-  };
   while (!finished(state, limits)) {
     if (stop_requested && stop_requested->load()) {
       result.status = RunStatus::kInterrupted;
@@ -89,11 +90,49 @@ RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limit
       const auto t0 = Clock::now();
       out.writeFrame(sim);
       record.output_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      while (next_output <= state.time + 1e-12) next_output += limits.output_interval;
+      next_output = nextFrameTime(next_output, state.time, limits.output_interval);
     }
     out.appendStep(record);
     if (limits.checkpoint_every > 0 && state.step % limits.checkpoint_every == 0) checkpoint();
     progress.update(state.step, state.time, record.total_ms);
+  }
+}
+
+}  // namespace
+
+std::string statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kFault:
+      return "fault";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
+
+RunResult runSimulation(Simulation& sim, Hdf5Output& out, const RunLimits& limits,
+                        const std::atomic<bool>* stop_requested) {
+  SimulationState& state = sim.state();
+  ProgressLine progress(stderr, limits.progress, limits.steps, limits.end_time);
+  RunResult result;
+  const std::int64_t first_step = state.step;
+  double next_output =
+      limits.next_output > 0.0 ? limits.next_output : state.time + limits.output_interval;
+  // The step rows go to the file first, so the output holds every row up to the checkpoint.
+  auto checkpoint = [&] {
+    out.flush();
+    writeCheckpoint(limits.checkpoint_path,
+                    makeCheckpoint(sim, limits.output_interval, next_output));
+  };
+  try {
+    if (out.frameCount() == 0) out.writeFrame(sim);
+    stepUntilDone(sim, out, limits, stop_requested, progress, result, next_output, checkpoint);
+  } catch (const std::exception& e) {
+    progress.finish();
+    markFailed(out, e.what());
+    throw;
   }
   progress.finish();
   result.steps = state.step - first_step;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 #include "mesh/cylinder_mesh.h"
 #include "mesh/mesh_sampler.h"
@@ -109,10 +111,46 @@ TriangleMesh placedObstacleMesh(const SceneConfig& scene, std::size_t k) {
   return mesh;
 }
 
+namespace {
+
+// "[x0, x1] x [y0, y1] x [z0, z1]" for messages.
+std::string boxText(const Vec3& lo, const Vec3& hi) {
+  std::ostringstream out;
+  for (int a = 0; a < 3; ++a) out << (a ? " x [" : "[") << lo[a] << ", " << hi[a] << "]";
+  return out.str();
+}
+
+// The placed mesh must lie in the tank (walls included; it may stand out of the top by one tank
+// height) and its samples must fit in memory: checked before sampling, which allocates
+// area / s^2 points (a vertex at 1e300 or scale 1e4 asked for more than any machine has).
+void requireObstacleFits(const SceneConfig& scene, std::size_t k, const TriangleMesh& mesh) {
+  const ObstacleConfig& o = scene.obstacles[k];
+  const std::string key =
+      "obstacles[" + std::to_string(k) + "]." + (o.shape == "cylinder" ? "height" : "scale");
+  Vec3 lo = scene.domain.min, hi = scene.domain.max;
+  hi.z += scene.tank.max.z - scene.tank.min.z;
+  for (const Vec3& v : mesh.vertices)
+    for (int a = 0; a < 3; ++a)
+      if (!(v[a] >= lo[a] && v[a] <= hi[a])) {
+        std::ostringstream msg;
+        msg << "the placed obstacle reaches (" << v.x << ", " << v.y << ", " << v.z
+            << ") m, outside the tank " << boxText(lo, hi)
+            << " (its walls included, up to one tank height above the top)";
+        throw SceneError(scene.file, key, msg.str());
+      }
+  double area = 0.0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) area += triangleArea(mesh, t);
+  requireParticleMemory(scene.file, "obstacles[" + std::to_string(k) + "].spacing",
+                        area / (o.spacing * o.spacing), "the obstacle's surface samples");
+}
+
+}  // namespace
+
 SampledSurface obstacleSurface(const SceneConfig& scene, std::size_t k,
                                ObstacleGeometry* geometry) {
   const ObstacleConfig& o = scene.obstacles[k];
   const TriangleMesh mesh = placedObstacleMesh(scene, k);
+  requireObstacleFits(scene, k, mesh);
   // Each obstacle gets its own stream of the scene's seed, so adding one leaves others as they
   // were.
   SampledSurface surface =
@@ -142,10 +180,12 @@ void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& 
 }
 
 void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
-                             const BoundaryParticles& boundary, LiquidParticles& liquid) {
+                             const BoundaryParticles& boundary, LiquidParticles& liquid,
+                             std::vector<std::uint32_t>* kept_ids) {
   std::vector<Vec3> obstacle_points;
   for (std::size_t b = 0; b < boundary.size(); ++b)
     if (boundary.body[b] != 0) obstacle_points.push_back(boundary.position[b]);
+  if (kept_ids) *kept_ids = liquid.id;
   if (obstacle_points.empty()) return;
   // Closer than 3/4 spacing to an obstacle's surface, or inside it: the first liquid layer then
   // sits about one spacing from the surface, as at the tank walls.
@@ -160,6 +200,7 @@ void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<Obstacl
     for (std::size_t i = 0; i < liquid.size(); ++i)
       if (!remove[i] && g.contains(liquid.position[i])) remove[i] = 1;
   liquid.removeIf(remove);
+  if (kept_ids) *kept_ids = liquid.id;
   // Ids stay 0..N-1 in lattice order, so frames of different scenes line up.
   for (std::size_t i = 0; i < liquid.size(); ++i) liquid.id[i] = static_cast<std::uint32_t>(i);
 }
@@ -214,14 +255,50 @@ void setBoundaryFillScales(const SceneConfig& scene, const std::vector<ObstacleG
   computeBoundaryFillScales(state, in_liquid, scene.tank.min, wall_shifts, obstacle_shifts);
 }
 
-std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
-                                                   std::vector<ObstacleGeometry>* geometry) {
+namespace {
+
+// The state with its neighbour grids; a grid too large for the kernel radius is bad input.
+std::unique_ptr<SimulationState> emptyState(const SceneConfig& scene) {
   // The grid covers walls and liquid domain with one kernel radius to spare on every side.
   const double margin = scene.tank.wall_layers * scene.sph.spacing + scene.sph.support_radius;
   const Vec3 pad{margin, margin, margin};
   Domain grid_box{scene.domain.min - pad, scene.domain.max + pad};
-  auto state =
-      std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
+  try {
+    return std::make_unique<SimulationState>(scene.sph, scene.time_step, scene.domain, grid_box);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(scene.file, "discretisation.support_radius",
+                     std::string(e.what()) + " (the grid's cells are h wide over the tank " +
+                         boxText(grid_box.min, grid_box.max) + ")");
+  }
+}
+
+// Each block must give liquid: one thinner than a spacing, or all inside an obstacle, would run
+// an empty block silently. `first` holds each block's first id (ids are still in fill order).
+void requireLiquidInEveryBlock(const SceneConfig& scene, const std::vector<std::uint32_t>& first,
+                               const std::vector<std::uint32_t>& ids, bool after_obstacles) {
+  std::vector<std::size_t> count(first.size(), 0);
+  for (const std::uint32_t id : ids) {
+    const auto b = std::upper_bound(first.begin(), first.end(), id) - first.begin() - 1;
+    ++count[static_cast<std::size_t>(b)];
+  }
+  for (std::size_t b = 0; b < count.size(); ++b) {
+    if (count[b] > 0) continue;
+    const LiquidBlock& block = scene.liquid_blocks[b];
+    std::ostringstream msg;
+    msg << "the block " << boxText(block.min, block.max) << " gives no liquid particles: "
+        << (after_obstacles ? "every one lies inside an obstacle or within 3/4 spacing of it"
+                            : "it is thinner than one spacing")
+        << " (spacing " << scene.sph.spacing
+        << " m; allowed: at least one lattice point per block, outside the obstacles)";
+    throw SceneError(scene.file, "liquid_blocks[" + std::to_string(b) + "]", msg.str());
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
+                                                   std::vector<ObstacleGeometry>* geometry) {
+  auto state = emptyState(scene);
   std::vector<ObstacleGeometry> local_geometry;
   if (!geometry) geometry = &local_geometry;
   state->fault_limits = scene.fault_limits;
@@ -240,11 +317,19 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
     state->tank_interior.min[a] = scene.tank.open[2 * a] ? -kOpen : scene.tank.min[a];
     state->tank_interior.max[a] = scene.tank.open[2 * a + 1] ? kOpen : scene.tank.max[a];
   }
-  for (const LiquidBlock& b : scene.liquid_blocks) fillLiquidBlock(b, scene.sph, state->liquid);
+  std::vector<std::uint32_t> first_ids;
+  for (const LiquidBlock& b : scene.liquid_blocks) {
+    first_ids.push_back(static_cast<std::uint32_t>(state->liquid.size()));
+    fillLiquidBlock(b, scene.sph, state->liquid);
+  }
+  requireLiquidInEveryBlock(scene, first_ids, state->liquid.id, false);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
-  removeLiquidAtObstacles(scene, *geometry, state->boundary, state->liquid);
-  resolveSheddingParameters(wake_state.parameters, state->boundary);
+  std::vector<std::uint32_t> kept_ids;
+  removeLiquidAtObstacles(scene, *geometry, state->boundary, state->liquid, &kept_ids);
+  requireLiquidInEveryBlock(scene, first_ids, kept_ids, true);
+  resolveSheddingParameters(wake_state.parameters, state->boundary, scene.sph.rest_density,
+                            scene.sph.dynamic_viscosity);
   wake_state.next_emission_time = 1.0 / wake_state.parameters.emission_frequency;
   if (scene.channel) state->channel = makeChannel(scene, state->liquid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.

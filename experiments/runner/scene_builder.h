@@ -45,9 +45,10 @@ SampledSurface obstacleSurface(const SceneConfig& scene, std::size_t k, Obstacle
 void addObstacle(const SceneConfig& scene, std::size_t k, const SampledSurface& surface,
                  SimulationState& state);
 // Removes liquid inside obstacles (`bodies`, at t = 0) or within 3/4 spacing of their boundary
-// particles; renumbers the ids 0..N-1.
+// particles; renumbers the ids 0..N-1. kept_ids, if given, gets the ids the kept particles had.
 void removeLiquidAtObstacles(const SceneConfig& scene, const std::vector<ObstacleGeometry>& bodies,
-                             const BoundaryParticles& boundary, LiquidParticles& liquid);
+                             const BoundaryParticles& boundary, LiquidParticles& liquid,
+                             std::vector<std::uint32_t>* kept_ids = nullptr);
 // Inflow lattice and bookkeeping of an open channel.
 ChannelFlow makeChannel(const SceneConfig& scene, const LiquidParticles& liquid);
 

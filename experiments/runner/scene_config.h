@@ -101,6 +101,26 @@ struct SceneConfig {
   nlohmann::json document;
 };
 
+// The smallest time step a run may take, s: a millionth of h / c, the time sound crosses one
+// support radius (a CFL step is about 0.4 h / c). A step below it (or one that rounds away,
+// time + dt == time) would not bring the run to its end: the run stops with a fault naming the
+// bound that made the step so small. Frame intervals and fixed steps are refused below it.
+double minimumTimeStep(const SphParameters& sph);
+
+// What a particle is estimated to need while a run steps, bytes: its fields (about 200 B for the
+// liquid), about 60 neighbour entries of 8 B, its grid entry, and the copies that sorting and
+// output make. Scenes are checked against the machine's memory with it before any allocation.
+constexpr double kBytesPerParticle = 1024.0;
+
+// The machine's physical memory, bytes (sysconf; 0 if unknown).
+double physicalMemoryBytes();
+
+// Throws SceneError naming `key` if `particles` particles (`what`, e.g. "the liquid blocks and
+// tank walls") would need more than the machine's memory at kBytesPerParticle, or overflow the
+// 32-bit particle ids.
+void requireParticleMemory(const std::string& file, const std::string& key, double particles,
+                           const std::string& what);
+
 // Reads and validates a scene file; throws SceneError naming the file, the key and the allowed
 // range on any problem (unknown key, wrong type, value out of range, inconsistent geometry).
 // `overrides` ("dotted.key=value", wake-run --set) replace or add single values of the document

@@ -1,5 +1,8 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -55,13 +58,21 @@ void readDiscretisation(JsonReader r, SceneConfig& s) {
 
 void readTime(JsonReader r, SceneConfig& s) {
   TimeStepParameters& t = s.time_step;
+  // A step or frame interval below the smallest step never brings the run to its end.
+  const Range step{minimumTimeStep(s.sph), std::numeric_limits<double>::infinity(), false, true};
   t.adaptive = r.choice("mode", "adaptive", {"adaptive", "fixed"}) == "adaptive";
-  t.fixed_dt = r.number("dt", t.fixed_dt, Range::positive());
+  t.fixed_dt = r.number("dt", t.fixed_dt, step);
   t.cfl = r.number("cfl", t.cfl, {0.0, 1.0, true, false});
   t.force_factor = r.number("force_factor", t.force_factor, {0.0, 1.0, true, false});
-  t.max_dt = r.number("max_dt", t.max_dt, Range::positive());
+  t.max_dt = r.number("max_dt", t.max_dt, step);
   s.end_time = r.number("end_time", s.end_time, Range::positive());
-  s.output_interval = r.number("output_interval", s.output_interval, Range::positive());
+  s.output_interval = r.number("output_interval", s.output_interval, step);
+  if (!(s.end_time + s.output_interval > s.end_time)) {
+    std::ostringstream msg;
+    msg << "must advance the clock at time.end_time = " << s.end_time
+        << " s (allowed: end_time + interval > end_time), got " << s.output_interval;
+    r.fail("output_interval", msg.str());
+  }
   s.relaxation_time = r.number("relaxation_time", s.relaxation_time, Range::closed(0.0, 100.0));
   s.relaxation_damping =
       r.number("relaxation_damping", s.relaxation_damping, {0.0, 1000.0, true, false});
@@ -364,9 +375,58 @@ void resolveHydrostaticReference(SceneConfig& s) {
   fluid["still_surface_z"] = p.still_surface_z;
 }
 
+// The liquid blocks' and the tank walls' particle counts follow from the spacing: estimated here
+// (as fillLiquidBlock and sampleTankWalls will count), before anything is allocated.
+void requireParticleBudget(const SceneConfig& s) {
+  const double sp = s.sph.spacing;
+  double liquid = 0.0;
+  for (const LiquidBlock& b : s.liquid_blocks) {
+    double n = 1.0;
+    for (int a = 0; a < 3; ++a) n *= std::max(0.0, std::floor((b.max[a] - b.min[a]) / sp + 1e-9));
+    liquid += n;
+  }
+  double inner = 1.0, outer = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double n = std::max(1.0, std::round((s.tank.max[a] - s.tank.min[a]) / sp));
+    const int walls = (s.tank.open[2 * a] ? 0 : 1) + (s.tank.open[2 * a + 1] ? 0 : 1);
+    inner *= n;
+    outer *= n + walls * s.tank.wall_layers;
+  }
+  requireParticleMemory(s.file, "discretisation.spacing", liquid + (outer - inner),
+                        "the liquid blocks and the tank walls");
+}
+
 }  // namespace
 
+double minimumTimeStep(const SphParameters& sph) {
+  return 1e-6 * sph.support_radius / sph.speed_of_sound;
+}
+
+double physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+void requireParticleMemory(const std::string& file, const std::string& key, double particles,
+                           const std::string& what) {
+  const double memory = physicalMemoryBytes();
+  // Ids are 32-bit; without a known memory size the id range is the only bound.
+  const double id_limit = 4.0e9;
+  const double limit = memory > 0.0 ? std::min(id_limit, memory / kBytesPerParticle) : id_limit;
+  if (particles <= limit) return;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "gives about %.3g particles (%s), needing about %.3g bytes at %.0f bytes per "
+                "particle; this machine has %.3g bytes of memory (allowed: at most %.3g "
+                "particles)",
+                particles, what.c_str(), particles * kBytesPerParticle, kBytesPerParticle, memory,
+                limit);
+  throw SceneError(file, key, text);
+}
+
 SceneConfig parseScene(const nlohmann::json& document, const std::string& origin) {
+  // Before the copy below: copying recurses once per level of nesting.
+  requireSceneDepth(document, origin);
   SceneConfig s;
   s.file = origin;
   s.document = document;
@@ -390,6 +450,7 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   readWake(top.child("wake"), s);
   top.rejectUnknownKeys();
   resolveHydrostaticReference(s);
+  requireParticleBudget(s);
   return s;
 }
 
@@ -400,8 +461,10 @@ void applyOverride(nlohmann::json& doc, const std::string& assignment, const std
   if (eq == std::string::npos || eq == 0)
     throw SceneError(file, assignment, "an override needs the form dotted.key=value");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  // JSON is checked as the scene file is (duplicate keys, nesting); anything else is a string.
+  const nlohmann::json value = nlohmann::json::accept(text, /*ignore_comments=*/true)
+                                   ? parseSceneDocument(text, file)
+                                   : nlohmann::json(text);
   nlohmann::json* at = &doc;
   std::size_t start = 0;
   while (true) {
@@ -427,15 +490,7 @@ void applyOverride(nlohmann::json& doc, const std::string& assignment, const std
 SceneConfig loadSceneFile(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw SceneError(path, "<file>", "cannot be opened for reading");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw SceneError(path, "<file>", std::string("is not valid JSON: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {
-    // e.g. out_of_range 406: a number beyond double range such as 1e400.
-    throw SceneError(path, "<file>", std::string("is not usable JSON: ") + e.what());
-  }
+  nlohmann::json doc = parseSceneDocument(in, path);
   for (const std::string& o : overrides) applyOverride(doc, o, path);
   return parseScene(doc, path);
 }

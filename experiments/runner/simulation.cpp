@@ -2,15 +2,64 @@
 
 #include <omp.h>
 
+#include <sstream>
+
+#include "core/fault_check.h"
 #include "runner/scene_builder.h"
 #include "sph/start_relaxation.h"
 #include "variants/wcsph_stages.h"
 #include "wake/wake_state.h"
 
 namespace wake {
+namespace {
+
+// Which bound chose the last step's dt (sph/time_step_control.cpp), for the fault message.
+std::string stepBound(const SimulationState& s) {
+  std::ostringstream out;
+  if (!s.time_step.adaptive) {
+    out << "the fixed time.dt";
+  } else if (s.dt == s.time_step.max_dt) {
+    out << "time.max_dt";
+  } else if (s.stats.dt_force <= s.stats.dt_cfl) {
+    out << "the force bound (a_max = " << s.stats.max_acceleration << " m/s^2)";
+  } else {
+    out << "the CFL bound (v_max = " << s.stats.max_speed << " m/s)";
+  }
+  return out.str();
+}
+
+// Throws SimulationFault if the step from `time_before` did not advance the clock usefully.
+void requireClockAdvanced(const SimulationState& s, double time_before, double floor,
+                          const char* where) {
+  if (s.time > time_before && s.dt >= floor) return;
+  std::ostringstream msg;
+  msg << where << "step " << s.step << " (t = " << s.time << " s): time step dt = " << s.dt << " s "
+      << (s.time > time_before ? "is below" : "does not advance the clock; allowed:")
+      << " the smallest time step " << floor << " s (1e-6 h / c), set by " << stepBound(s);
+  throw SimulationFault(msg.str(), s.step, 0);
+}
+
+// The settling's first stage: a stop request ends it (it may run for minutes), and so does a
+// step that does not advance its clock (it would never end).
+Stage settlingGuard(const std::atomic<bool>* stop_requested, double floor, double duration) {
+  double time_before = 0.0;
+  return {"settling guard", TimingColumn::kSphSolver, [=](SimulationState& s) mutable {
+            if (stop_requested && stop_requested->load()) {
+              std::ostringstream msg;
+              msg << "stopped by a signal while settling the start (time.relaxation_time), at "
+                  << s.time << " s of " << duration << " s, settling step " << s.step;
+              throw StartInterrupted(msg.str());
+            }
+            if (s.step > 0) requireClockAdvanced(s, time_before, floor, "settling the start: ");
+            time_before = s.time;
+          }};
+}
+
+}  // namespace
 
 Simulation::Simulation(SceneConfig scene, const std::string& variant,
-                       const VariantRegistry& registry, int threads, bool settle_start)
+                       const VariantRegistry& registry, int threads, bool settle_start,
+                       const std::atomic<bool>* stop_requested)
     : scene_(std::move(scene)), variant_(variant) {
   const VariantInfo& info = registry.find(variant);
   if (threads > 0) omp_set_num_threads(threads);
@@ -22,11 +71,16 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
     nlohmann::json& w = scene_.resolved["wake"];
     w["body_width"] = p.body_width;
     w["emission_frequency"] = p.emission_frequency;
+    w["strouhal"] = p.strouhal;
+    w["nominal_reynolds"] = p.nominal_reynolds;
+    w["street"] = p.street;
     w["region_margin"] = p.region_margin;
     w["region_taper"] = p.region_taper;
   }
   if (settle_start && scene_.relaxation_time > 0.0) {
     Pipeline forces;
+    forces.append(
+        settlingGuard(stop_requested, minimumTimeStep(scene_.sph), scene_.relaxation_time));
     appendSphDensityAndForceStages(forces, *state_);
     relaxation_ = relaxStart(*state_, forces, scene_.relaxation_time, scene_.relaxation_damping);
   }
@@ -34,7 +88,9 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
 }
 
 void Simulation::step() {
+  const double time_before = state_->time;
   pipeline_.run(*state_, last_times_);
+  requireClockAdvanced(*state_, time_before, minimumTimeStep(scene_.sph), "");
 }
 
 std::size_t Simulation::liquidInsideObstacles() const {

@@ -2,7 +2,9 @@
 // timings of the last step. The command-line runner and the Python module both drive this.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "core/pipeline.h"
@@ -14,17 +16,33 @@
 
 namespace wake {
 
+// The most OpenMP threads a run may ask for (--threads, a checkpoint's thread count): more than
+// any machine this runs on has cores, and far from an int's range.
+constexpr int kMaxThreads = 1024;
+
+// A stop was requested (SIGINT/SIGTERM) while the start lattice was being settled, before the
+// run's first step: there is no state worth keeping yet.
+class StartInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Simulation {
  public:
   // Builds the initial state from `scene` and the pipeline of `variant` (throws
   // std::invalid_argument for an unknown variant). threads > 0 sets OpenMP's thread count for
   // the process; 0 leaves it as it is. settle_start: run the scene's time.relaxation_time
-  // (false when a checkpoint will overwrite the state anyway).
+  // (false when a checkpoint will overwrite the state anyway). The settling checks
+  // `stop_requested` (may be null) before each of its steps and throws StartInterrupted once it
+  // is set; a settling step below minimumTimeStep throws SimulationFault.
   Simulation(SceneConfig scene, const std::string& variant, const VariantRegistry& registry,
-             int threads = 0, bool settle_start = true);
+             int threads = 0, bool settle_start = true,
+             const std::atomic<bool>* stop_requested = nullptr);
 
-  // Runs the pipeline once. Throws SimulationFault or TimeStepViolation on a detected fault;
-  // the state then holds the faulty step's values.
+  // Runs the pipeline once. Throws SimulationFault or TimeStepViolation on a detected fault,
+  // and SimulationFault when the step does not advance the clock (dt below minimumTimeStep, or
+  // time + dt == time), naming the bound that made it so small; the state then holds the
+  // faulty step's values.
   void step();
 
   SimulationState& state() { return *state_; }

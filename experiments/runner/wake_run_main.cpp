@@ -2,19 +2,25 @@
 // Exit codes: 0 completed, 1 stopped by a detected fault, 2 bad input, 130 interrupted.
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <atomic>
-
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "core/fault_check.h"
 #include "runner/checkpoint.h"
 #include "runner/hdf5_output.h"
+#include "runner/json_reader.h"
+#include "runner/output_paths.h"
 #include "runner/run_loop.h"
 #include "runner/scene_config.h"
 #include "runner/scene_error.h"
@@ -100,6 +106,27 @@ double parseNumber(const std::string& opt, const std::string& text, bool integer
   return v;
 }
 
+// Read as a wider integer and range-checked: a cast would wrap 2147483648 to a negative count.
+int parseThreads(const std::string& opt, const std::string& text) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || v < 1 || v > wake::kMaxThreads)
+    usageError("option " + opt + " needs an integer in [1, " + std::to_string(wake::kMaxThreads) +
+               "], got '" + text + "'");
+  return static_cast<int>(v);
+}
+
+// A path option's value: an empty one would fall back to a default silently.
+std::string parsePath(const std::string& opt, const std::string& text) {
+  if (text.empty()) usageError("option " + opt + " needs a file path, got ''");
+  return text;
+}
+
 Options parseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -120,9 +147,9 @@ Options parseOptions(int argc, char** argv) {
     } else if (a == "--time") {
       o.time = parseNumber(a, value(), false);
     } else if (a == "--out") {
-      o.out = value();
+      o.out = parsePath(a, value());
     } else if (a == "--threads") {
-      o.threads = static_cast<int>(parseNumber(a, value(), true));
+      o.threads = parseThreads(a, value());
     } else if (a == "--output-interval") {
       o.output_interval = parseNumber(a, value(), false);
     } else if (a == "--checkpoint-every") {
@@ -130,9 +157,9 @@ Options parseOptions(int argc, char** argv) {
     } else if (a == "--set") {
       o.overrides.push_back(value());
     } else if (a == "--checkpoint") {
-      o.checkpoint = value();
+      o.checkpoint = parsePath(a, value());
     } else if (a == "--resume") {
-      o.resume = value();
+      o.resume = parsePath(a, value());
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -158,9 +185,89 @@ std::string commandLine(int argc, char** argv) {
   return s;
 }
 
-}  // namespace
+// The files of the run, checked before the scene is built: paths naming one file are bad input
+// (exit 2), a file that cannot be created is reported with its reason (exit 1).
+void checkOutputPaths(const Options& opt, const std::string& out_path,
+                      const std::string& checkpoint_path, bool append) {
+  const bool checkpointing = opt.checkpoint_every > 0;
+  std::vector<wake::PathRole> roles = {{"--out", out_path, true},
+                                       {"its XDMF sidecar", wake::xdmfPathFor(out_path), true}};
+  if (checkpointing) {
+    roles.push_back({"--checkpoint", checkpoint_path, true});
+    roles.push_back({"the checkpoint's temporary file", checkpoint_path + ".tmp", true});
+  }
+  if (!opt.scene.empty()) roles.push_back({"the scene file", opt.scene, false});
+  if (!opt.resume.empty()) roles.push_back({"--resume", opt.resume, false});
+  // Resuming from the checkpoint the run goes on writing is the usual case, not a collision.
+  if (checkpointing && !opt.resume.empty() && roles[2].path == opt.resume) roles.pop_back();
+  std::string clash = wake::pathCollision(roles);
+  if (!clash.empty())
+    usageError(clash +
+               " (allowed: separate files for --out, its .xmf sidecar, --checkpoint and the "
+               "scene)");
+  auto require = [](const std::string& path, const std::string& what) {
+    const std::string reason = wake::unwritableReason(path);
+    if (reason.empty()) return;
+    std::cerr << "wake-run: " << path << ": cannot " << what << ": " << reason << "\n";
+    std::exit(1);
+  };
+  if (!append) require(out_path, "create the HDF5 file");
+  require(wake::xdmfPathFor(out_path), "write the XDMF sidecar");
+  if (checkpointing) require(checkpoint_path, "write the checkpoint");
+}
 
-int main(int argc, char** argv) {
+// "" if frames every `interval` s advance the clock up to `end` s, else what is allowed.
+std::string intervalProblem(double interval, double floor, double end) {
+  if (std::isfinite(interval) && interval >= floor && end + interval > end) return "";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "must be in [%g, inf) s (the smallest time step, 1e-6 h / c) and advance the "
+                "clock at t = %g s, got %g",
+                floor, end, interval);
+  return text;
+}
+
+// The scene (from its file or the checkpoint) and the variant, read and checked, not built.
+struct Plan {
+  wake::SceneConfig scene;
+  std::string variant;
+  int threads = 0;
+  std::optional<wake::Checkpoint> resumed;
+};
+
+Plan readPlan(const Options& opt, const wake::VariantRegistry& registry) {
+  Plan p;
+  if (!opt.resume.empty()) {
+    p.resumed = wake::readCheckpoint(opt.resume);
+    if (opt.variant && *opt.variant != p.resumed->variant)
+      usageError("the checkpoint is of variant '" + p.resumed->variant + "', not '" + *opt.variant +
+                 "'");
+    nlohmann::json doc;
+    try {
+      doc = wake::parseSceneDocument(p.resumed->scene_document, p.resumed->scene_origin);
+    } catch (const wake::SceneError& e) {
+      throw wake::CheckpointError(opt.resume + ": damaged scene document: " + e.what());
+    }
+    p.scene = wake::parseScene(doc, p.resumed->scene_origin);
+    p.variant = p.resumed->variant;
+    p.threads = opt.threads > 0 ? opt.threads : p.resumed->threads;
+    registry.find(p.variant);
+    return p;
+  }
+  p.scene = wake::loadSceneFile(opt.scene, opt.overrides);
+  p.variant = opt.variant.value_or(p.scene.default_variant);
+  try {
+    registry.find(p.variant);
+  } catch (const std::invalid_argument& e) {
+    // Say where the name came from, so the user knows what to fix.
+    if (opt.variant) usageError(std::string("option --variant: ") + e.what());
+    throw wake::SceneError(p.scene.file, "variant", e.what());
+  }
+  p.threads = opt.threads;
+  return p;
+}
+
+int runWakeRun(int argc, char** argv) {
   // Installed first: a signal while the scene is being built then stops the run at its first
   // step with the usual clean ending, instead of killing the process.
   std::signal(SIGINT, onStopSignal);
@@ -171,40 +278,9 @@ int main(int argc, char** argv) {
     for (const std::string& n : registry.names()) std::cout << n << "\n";
     return 0;
   }
-  std::optional<wake::Simulation> sim;
-  std::optional<wake::Checkpoint> resumed;
+  std::optional<Plan> plan;
   try {
-    if (!opt.resume.empty()) {
-      resumed = wake::readCheckpoint(opt.resume);
-      if (opt.variant && *opt.variant != resumed->variant)
-        usageError("the checkpoint is of variant '" + resumed->variant + "', not '" + *opt.variant +
-                   "'");
-      nlohmann::json doc;
-      try {
-        doc = nlohmann::json::parse(resumed->scene_document);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw wake::CheckpointError(opt.resume + ": damaged scene document: " + e.what());
-      }
-      // The checkpoint holds the settled (and later) state: no second settling.
-      sim.emplace(wake::parseScene(doc, resumed->scene_origin), resumed->variant, registry,
-                  opt.threads > 0 ? opt.threads : resumed->threads, /*settle_start=*/false);
-      try {
-        wake::restoreCheckpoint(*resumed, sim->state());
-      } catch (const wake::CheckpointError& e) {
-        throw wake::CheckpointError(opt.resume + ": " + e.what());
-      }
-    } else {
-      wake::SceneConfig scene = wake::loadSceneFile(opt.scene, opt.overrides);
-      const std::string variant = opt.variant.value_or(scene.default_variant);
-      try {
-        registry.find(variant);
-      } catch (const std::invalid_argument& e) {
-        // Say where the name came from, so the user knows what to fix.
-        if (opt.variant) usageError(std::string("option --variant: ") + e.what());
-        throw wake::SceneError(scene.file, "variant", e.what());
-      }
-      sim.emplace(std::move(scene), variant, registry, opt.threads);
-    }
+    plan = readPlan(opt, registry);
   } catch (const wake::SceneError& e) {
     std::cerr << "wake-run: " << e.what() << "\n";
     return 2;
@@ -212,31 +288,75 @@ int main(int argc, char** argv) {
     std::cerr << "wake-run: " << e.what() << "\n";  // names the checkpoint file
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "wake-run: " << (resumed ? opt.resume : opt.scene) << ": " << e.what() << "\n";
+    std::cerr << "wake-run: " << (opt.resume.empty() ? opt.scene : opt.resume) << ": " << e.what()
+              << "\n";
     return 2;
   }
-  const wake::SceneConfig& scene = sim->scene();
+  const wake::SceneConfig& planned = plan->scene;
+  const std::optional<wake::Checkpoint>& resumed = plan->resumed;
   const std::string out_path =
-      opt.out.empty() ? scene.name + "_" + sim->variant() + ".h5" : opt.out;
+      opt.out.empty() ? planned.name + "_" + plan->variant + ".h5" : opt.out;
   wake::RunLimits limits;
   limits.steps = opt.steps.value_or(0);
-  limits.end_time = opt.time.value_or(scene.end_time);
-  limits.output_interval = opt.output_interval.value_or(scene.output_interval);
+  limits.end_time = opt.time.value_or(planned.end_time);
+  limits.output_interval = opt.output_interval.value_or(planned.output_interval);
   limits.progress = !opt.quiet;
   limits.checkpoint_every = opt.checkpoint_every;
   limits.checkpoint_path = opt.checkpoint.empty() ? out_path + ".ckpt" : opt.checkpoint;
+  const double floor = wake::minimumTimeStep(planned.sph);
   if (resumed) {
     // The interrupted run's frame times continue unless the interval is changed.
     limits.output_interval = opt.output_interval.value_or(resumed->output_interval);
     limits.next_output = opt.output_interval ? 0.0 : resumed->next_output;
-    if (limits.steps > 0 && limits.steps <= sim->state().step)
+    if (limits.steps > 0 && limits.steps <= resumed->step)
       usageError("--steps " + std::to_string(limits.steps) +
-                 " is not beyond the checkpoint's step " + std::to_string(sim->state().step) +
+                 " is not beyond the checkpoint's step " + std::to_string(resumed->step) +
                  " (--steps counts from the run's start)");
   }
+  // Every source of the frame interval is checked against the step: too small an interval
+  // would add it to the next frame time without end.
+  const double end = std::max(limits.end_time, resumed ? resumed->time : 0.0);
+  const std::string interval_problem = intervalProblem(limits.output_interval, floor, end);
+  if (!interval_problem.empty()) {
+    if (opt.output_interval) usageError("option --output-interval " + interval_problem);
+    std::cerr << "wake-run: " << opt.resume << ": unusable checkpoint: its output interval "
+              << interval_problem << "\n";
+    return 2;
+  }
+  const bool append = resumed && std::filesystem::exists(out_path);
+  checkOutputPaths(opt, out_path, limits.checkpoint_path, append);
+
+  std::optional<wake::Simulation> sim;
+  try {
+    // A checkpoint holds the settled (and later) state: no second settling.
+    sim.emplace(std::move(plan->scene), plan->variant, registry, plan->threads,
+                /*settle_start=*/!resumed, &g_stop_requested);
+    if (resumed) {
+      try {
+        wake::restoreCheckpoint(*resumed, sim->state());
+      } catch (const wake::CheckpointError& e) {
+        throw wake::CheckpointError(opt.resume + ": " + e.what());
+      }
+    }
+  } catch (const wake::SceneError& e) {
+    std::cerr << "wake-run: " << e.what() << "\n";
+    return 2;
+  } catch (const wake::CheckpointError& e) {
+    std::cerr << "wake-run: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "wake-run: " << (resumed ? opt.resume : opt.scene) << ": " << e.what() << "\n";
+    return 2;
+  } catch (const wake::StartInterrupted& e) {
+    std::cerr << "wake-run: interrupted: " << e.what() << "; nothing was written\n";
+    return 130;
+  } catch (const wake::SimulationFault& e) {
+    std::cerr << "wake-run: fault: " << e.what() << "; nothing was written\n";
+    return 1;
+  }
+  const wake::SceneConfig& scene = sim->scene();
 
   std::optional<wake::Hdf5Output> output;
-  const bool append = resumed && std::filesystem::exists(out_path);
   try {
     output.emplace(out_path, *sim, commandLine(argc, argv),
                    append ? wake::OutputMode::kAppend : wake::OutputMode::kCreate);
@@ -266,6 +386,7 @@ int main(int argc, char** argv) {
         return 130;
     }
   } catch (const std::exception& e) {
+    // runSimulation has set the file's status to "failed" with this reason.
     std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";
     return 1;
   } catch (const H5::Exception& e) {
@@ -280,4 +401,26 @@ int main(int argc, char** argv) {
     std::_Exit(1);
   }
   return 0;
+}
+
+}  // namespace
+
+// Nothing leaves main unreported: an exception no part of the run expected (memory exhausted
+// while building a scene, a length beyond a container's range) ends the run with its name and
+// exit code 1 instead of std::terminate's abort.
+int main(int argc, char** argv) {
+  try {
+    return runWakeRun(argc, argv);
+  } catch (const std::bad_alloc& e) {
+    std::cerr << "wake-run: out of memory (" << e.what()
+              << "): the run needs more memory than this machine gives it\n";
+  } catch (const std::exception& e) {
+    std::cerr << "wake-run: unexpected error: " << e.what() << "\n";
+  } catch (const H5::Exception& e) {
+    std::cerr << "wake-run: unexpected HDF5 error in " << e.getFuncName() << ": "
+              << e.getDetailMsg() << "\n";
+  } catch (...) {
+    std::cerr << "wake-run: unexpected error of an unknown type\n";
+  }
+  return 1;
 }

@@ -16,7 +16,12 @@ covered by tests/runner/wake_run_signals_test.py (CTest `wake_run_sigterm`), a f
 checkpoint by its `bad-resume` case; they are not repeated here.
 
 Four cases this file found (a misspelt required key not named, a number beyond double range,
-the scene's "variant" key not named, a failed HDF5 write aborting) are fixed and tested here.
+the scene's "variant" key not named, a failed HDF5 write aborting) are fixed and tested here, and
+so are the classes of hostile input the second round found: crashes (deep nesting, obstacles and
+particle counts beyond the tank or the memory), hangs (frame intervals and time steps that do not
+advance the clock, a signal during the start settling), lost or spliced data (paths that collide,
+a resume onto another run's file, a failed run's status) and wrong accepts (duplicate keys, empty
+liquid blocks, empty paths, wrapped thread counts, unusable checkpoint values).
 
 wake-run: env WAKE_RUN, else $WAKE_BUILD_DIR/experiments/runner/wake-run, else build/ of this
 repository; a missing binary skips the file unless WAKE_REQUIRE_MODULE=1.
@@ -27,7 +32,9 @@ import os
 import re
 import resource
 import signal
+import struct
 import subprocess
+import time
 from pathlib import Path
 
 import h5py
@@ -131,7 +138,10 @@ def _set(doc, dotted, value):
     *parents, last = dotted.split(".")
     for p in parents:
         doc = doc[int(p)] if p.isdigit() else doc.setdefault(p, {})
-    doc[int(last) if last.isdigit() else last] = value
+    if last.isdigit() and int(last) == len(doc):
+        doc.append(value)  # one past the end: a new element
+    else:
+        doc[int(last) if last.isdigit() else last] = value
 
 
 # (id, base scene[:wake.emission], dotted key to set, value, fragments stderr must hold)
@@ -189,6 +199,38 @@ BAD_VALUES = [
      ["key 'obstacles[0].motion': the cylinder (axis at x = 33 m at t = 6 s, radius 0.5 m) "
       "must stay inside the tank's inner box [0, 16] x [0, 4] x [0, 3] until "
       "time.end_time = 6 s"]),
+    # Hangs: a frame interval or a step below the smallest time step (1e-6 h / c = 1.43e-9 s
+    # here) never brings the run to its end.
+    ("output-interval-tiny", "dam_break_quick", "time.output_interval", 1e-300,
+     ["key 'time.output_interval': must be in [1.42857e-09, inf), got 1e-300"]),
+    ("max-dt-tiny", "dam_break_quick", "time.max_dt", 1e-300,
+     ["key 'time.max_dt': must be in [1.42857e-09, inf), got 1e-300"]),
+    ("fixed-dt-tiny", "dam_break_quick", "time.dt", 1e-12,
+     ["key 'time.dt': must be in [1.42857e-09, inf), got 1e-12"]),
+    ("output-interval-lost-at-end-time", "dam_break_quick", "time.end_time", 1e15,
+     ["key 'time.output_interval': must advance the clock at time.end_time = 1e+15 s (allowed: "
+      "end_time + interval > end_time), got 0.05"]),
+    # Wrong accepts: a block that gives no liquid.
+    ("liquid-block-thinner-than-spacing", "dam_break_quick", "liquid_blocks.0.max",
+     [0.5, 0.6, 0.01],
+     ["key 'liquid_blocks[0]': the block [0, 0.5] x [0, 0.6] x [0, 0.01] gives no liquid "
+      "particles: it is thinner than one spacing (spacing 0.025 m; allowed: at least one lattice "
+      "point per block, outside the obstacles)"]),
+    ("liquid-block-inside-obstacle", "cylinder_static_quick", "liquid_blocks.1",
+     {"min": [4.8, 3.8, 0.2], "max": [5.2, 4.2, 0.6]},
+     ["key 'liquid_blocks[1]': the block [4.8, 5.2] x [3.8, 4.2] x [0.2, 0.6] gives no liquid "
+      "particles: every one lies inside an obstacle or within 3/4 spacing of it"]),
+    # Crashes: counts beyond the memory, estimated before anything is allocated (the machine's
+    # memory varies, so only the count and the rate are fixed here).
+    ("particle-count-beyond-memory", "dam_break_quick", "discretisation",
+     {"support_radius": 0.005, "spacing": 0.0005},
+     ["key 'discretisation.spacing': gives about 1.25e+09 particles (the liquid blocks and the "
+      "tank walls), needing about 1.28e+12 bytes at 1024 bytes per particle; this machine has",
+      "(allowed: at most"]),
+    ("neighbour-grid-beyond-limit", "dam_break_quick", "tank.headroom", 1e4,
+     ["key 'discretisation.support_radius': neighbour grid would have",
+      "cells (limit 2^27): domain too large for the kernel radius (the grid's cells are h wide "
+      "over the tank"]),
 ]
 
 
@@ -259,9 +301,21 @@ def test_unknown_variant_scene_key(tmp_path):
 @pytest.mark.parametrize("args,message", [
     (["--steps", "0"], "option --steps needs a positive integer, got '0'"),
     (["--steps", "abc"], "option --steps needs a positive integer, got 'abc'"),
-    (["--threads", "-1"], "option --threads needs a positive integer, got '-1'"),
+    (["--threads", "-1"], "option --threads needs an integer in [1, 1024], got '-1'"),
+    # Read as an int this wrapped to a negative count and ran with the default.
+    (["--threads", "2147483648"], "option --threads needs an integer in [1, 1024], got "
+                                  "'2147483648'"),
     (["--stepz", "3"], "unknown option '--stepz'"),
-], ids=["steps-zero", "steps-text", "threads-negative", "unknown-option"])
+    (["--out", ""], "option --out needs a file path, got ''"),
+    (["--checkpoint", ""], "option --checkpoint needs a file path, got ''"),
+    (["--output-interval", "1e-20"],
+     "option --output-interval must be in [1.42857e-09, inf) s (the smallest time step, "
+     "1e-6 h / c) and advance the clock at t = 1.5 s, got 1e-20"),
+    (["--output-interval", "inf"],
+     "option --output-interval must be in [1.42857e-09, inf) s (the smallest time step, "
+     "1e-6 h / c) and advance the clock at t = 1.5 s, got inf"),
+], ids=["steps-zero", "steps-text", "threads-negative", "threads-beyond-int", "unknown-option",
+        "out-empty", "checkpoint-empty", "output-interval-tiny", "output-interval-inf"])
 def test_bad_option(tmp_path, args, message):
     out = tmp_path / "x.h5"
     r = run([SCENES / "dam_break_quick.json", "--quiet", "--out", out, *args])
@@ -271,12 +325,80 @@ def test_bad_option(tmp_path, args, message):
 
 
 def test_output_folder_missing(tmp_path):
-    """Not bad scene input: the HDF5 file cannot be created. Exit code 1, the path named."""
+    """Not bad scene input: the HDF5 file cannot be created. Exit code 1, the path and the reason
+    named."""
     out = tmp_path / "no_such_folder" / "run.h5"
     r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--quiet", "--out", out])
     assert r.returncode == 1, (r.returncode, r.stderr)
-    assert r.stderr == f"wake-run: {out}: cannot create the HDF5 file: H5Fcreate failed\n", r.stderr
+    assert r.stderr == (f"wake-run: {out}: cannot create the HDF5 file: the folder "
+                        f"'{out.parent}' does not exist\n"), r.stderr
     assert not out.parent.exists()
+
+
+def test_output_is_a_folder(tmp_path):
+    out = tmp_path / "run.h5"
+    out.mkdir()
+    r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--quiet", "--out", out])
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {out}: cannot create the HDF5 file: '{out}' is a folder\n"
+    assert out.is_dir() and not any(out.iterdir())
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_output_folder_read_only(tmp_path):
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    folder.chmod(0o555)
+    out = folder / "run.h5"
+    try:
+        r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--quiet", "--out", out])
+    finally:
+        folder.chmod(0o755)
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {out}: cannot create the HDF5 file: the folder "
+                               f"'{folder}' is not writable ("), r.stderr
+
+
+def test_output_checked_before_the_scene_is_built(tmp_path):
+    """A scene whose fault shows only once it is built (a liquid block inside the cylinder) with
+    an output that cannot be created: the output is refused first, without building."""
+    doc = scene("cylinder_static_quick")
+    doc["liquid_blocks"].append({"min": [4.8, 3.8, 0.2], "max": [5.2, 4.2, 0.6]})
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(doc))
+    out = tmp_path / "missing" / "run.h5"
+    r = run([path, "--steps", "2", "--quiet", "--out", out])
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert "cannot create the HDF5 file: the folder" in r.stderr, r.stderr
+
+
+# --- paths that name one file: refused before anything is written (exit 2) ---------------------
+
+@pytest.mark.parametrize("args,message", [
+    (["--out", "{d}/run.h5", "--checkpoint", "{d}/run.h5", "--checkpoint-every", "1"],
+     "--out '{d}/run.h5' and --checkpoint '{d}/run.h5' are the same file"),
+    (["--out", "{d}/run.h5", "--checkpoint", "{d}/sub/../run.h5", "--checkpoint-every", "1"],
+     "--out '{d}/run.h5' and --checkpoint '{d}/sub/../run.h5' are the same file"),
+    (["--out", "{d}/run.h5", "--checkpoint", "{d}/run.xmf", "--checkpoint-every", "1"],
+     "its XDMF sidecar '{d}/run.xmf' and --checkpoint '{d}/run.xmf' are the same file"),
+    (["--out", "{d}/run.xmf"],
+     "--out '{d}/run.xmf' and its XDMF sidecar '{d}/run.xmf' are the same file"),
+    (["--out", "{d}/scene.json"],
+     "--out '{d}/scene.json' and the scene file '{d}/scene.json' are the same file"),
+], ids=["checkpoint-is-out", "checkpoint-is-out-by-another-name", "checkpoint-is-xmf",
+        "out-is-its-own-sidecar", "out-is-the-scene"])
+def test_colliding_paths(tmp_path, args, message):
+    (tmp_path / "sub").mkdir()
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene("dam_break_quick")))
+    before = sha256(path)
+    d = str(tmp_path)
+    r = run([path, "--steps", "2", "--quiet", *[a.format(d=d) for a in args]])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith("wake-run: " + message.format(d=d) + " (allowed: separate files"), \
+        r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene.json", "sub"]
+    assert sha256(path) == before
 
 
 # --- files ---------------------------------------------------------------------------------------
@@ -297,6 +419,52 @@ def test_scene_file_missing(tmp_path):
 def test_invalid_json(tmp_path, text, fragments):
     r, path, out = run_scene(tmp_path, text)
     assert_bad_input(r, path, out, *fragments)
+
+
+def _with_duplicate(text, anchor, extra):
+    assert anchor in text
+    return text.replace(anchor, anchor + extra, 1)
+
+
+@pytest.mark.parametrize("anchor,extra,key", [
+    ('"viscosity_alpha": 0.02', ', "viscosity_alpha": 0.03', "fluid.viscosity_alpha"),
+    ('"name": "dam_break_quick"', ', "name": "other"', "name"),
+    ('"open_faces": []', ', "open_faces": ["z+"]', "tank.open_faces"),
+], ids=["nested-key", "top-level-key", "key-after-an-array"])
+def test_duplicate_key(tmp_path, anchor, extra, key):
+    """The last of two equal keys used to win silently."""
+    text = _with_duplicate(json.dumps(scene("dam_break_quick")), anchor, extra)
+    r, path, out = run_scene(tmp_path, text)
+    assert_bad_input(r, path, out, f"key '{key}': is given twice in one object")
+
+
+def test_duplicate_key_in_an_array_element(tmp_path):
+    doc = scene("dam_break_quick")
+    doc["liquid_blocks"].append({"min": [1.0, 0.0, 0.0], "max": [1.2, 0.2, 0.2]})
+    text = _with_duplicate(json.dumps(doc), '"max": [1.2, 0.2, 0.2]', ', "max": [1.3, 0.2, 0.2]')
+    r, path, out = run_scene(tmp_path, text)
+    assert_bad_input(r, path, out, "key 'liquid_blocks[1].max': is given twice in one object")
+
+
+def test_duplicate_key_in_a_set_value(tmp_path):
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(scene("dam_break_quick")))
+    out = tmp_path / "scene.h5"
+    r = run([path, "--steps", "2", "--quiet", "--out", out,
+             "--set", 'fluid={"viscosity_alpha": 0.1, "viscosity_alpha": 0.2}'])
+    assert_bad_input(r, path, out, "key 'viscosity_alpha': is given twice in one object")
+
+
+@pytest.mark.parametrize("text", [
+    '{"name": "x", "deep": ' + "[" * 150_000 + "]" * 150_000 + "}",
+    '{"name": "x", "deep": ' + '{"a": ' * 200_000 + "1" + "}" * 200_000 + "}",
+    '{"name": "x", "deep": ' + "[" * 65 + "]" * 65 + "}",
+], ids=["array-150000-deep", "objects-200000-deep", "array-65-deep"])
+def test_deep_nesting(tmp_path, text):
+    """Copying a document this deep overflowed the stack (a signal, no message)."""
+    r, path, out = run_scene(tmp_path, text)
+    assert_bad_input(r, path, out, "nests deeper than 64 levels of objects and arrays "
+                     "(allowed: at most 64)")
 
 
 # A unit tetrahedron, outward oriented; the mesh cases change one face.
@@ -325,6 +493,30 @@ def test_closed_mesh_runs(tmp_path):
     assert r.returncode == 0, r.stderr
     with h5py.File(out, "r") as f:
         assert f.attrs["status"] == "completed"
+
+
+@pytest.mark.parametrize("vertex,scale", [
+    ("0 0 1e300", 1.0), ("0 0 1e5", 1.0), ("0 0 1", 1e4)],
+    ids=["vertex-at-1e300", "vertex-at-1e5", "scale-1e4"])
+def test_obstacle_beyond_the_tank(tmp_path, vertex, scale):
+    """A mesh far larger than the tank aborted in std::length_error / std::bad_alloc while it was
+    sampled (1e300, scale 1e4), or ran for minutes (1e5)."""
+    vertices = TETRA_VERTICES.replace("0 0 1\n", vertex + "\n")
+    (tmp_path / "big.off").write_text(off(TETRA_FACES, vertices))
+    doc = scene("bunny_quick")
+    o = doc["obstacles"][0]
+    o.update(file="big.off", scale=scale)
+    o.pop("y_up")
+    r, path, out = run_scene(tmp_path, doc, steps=1)
+    assert_bad_input(r, path, out, "key 'obstacles[0].scale': the placed obstacle reaches (",
+                     ") m, outside the tank [")
+
+
+def test_cylinder_taller_than_the_tank(tmp_path):
+    doc = scene("cylinder_static_quick")
+    doc["obstacles"][0]["height"] = 1e300
+    r, path, out = run_scene(tmp_path, doc, steps=1)
+    assert_bad_input(r, path, out, "key 'obstacles[0].height': the placed obstacle reaches (")
 
 
 @pytest.mark.parametrize("file_name,content,problem", [
@@ -387,6 +579,87 @@ def test_truncated_checkpoint(tmp_path, checkpointed_run, keep, message):
         assert assert_frames_good(f)[-1] == 2
 
 
+def _fnv1a(data):
+    h = 0xcbf29ce484222325
+    for b in data:
+        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def patched_checkpoint(data, **values):
+    """The checkpoint with some of its leading values replaced and its hash made valid again, as a
+    tool (or an editor) could write it. Payload (checkpoint.cpp): three strings (u64 length +
+    bytes), then i32 threads, f64 output_interval, f64 next_output, i64 step, f64 time, f64 dt."""
+    header, payload = bytearray(data[:32]), bytearray(data[32:])
+    at = 0
+    for _ in range(3):
+        at += 8 + struct.unpack_from("=Q", payload, at)[0]
+    fields = [("threads", "=i"), ("output_interval", "=d"), ("next_output", "=d"),
+              ("step", "=q"), ("time", "=d"), ("dt", "=d")]
+    for name, fmt in fields:
+        if name in values:
+            struct.pack_into(fmt, payload, at, values.pop(name))
+        at += struct.calcsize(fmt)
+    assert not values, values
+    struct.pack_into("=Q", header, 24, _fnv1a(payload))
+    return bytes(header + payload)
+
+
+@pytest.mark.parametrize("values,message", [
+    ({"time": float("nan")}, "time = nan (allowed: [0, inf) s)"),
+    ({"time": -1.0}, "time = -1 (allowed: [0, inf) s)"),
+    ({"output_interval": float("nan")}, "output interval = nan (allowed: (0, inf) s)"),
+    ({"threads": -1}, "threads = -1 (allowed: an integer in [1, 1024])"),
+    ({"next_output": float("inf")}, "next frame time = inf (allowed: [0, inf) s)"),
+    ({"dt": float("nan")}, "dt = nan (allowed: [0, inf) s)"),
+], ids=["time-nan", "time-negative", "interval-nan", "threads-negative", "next-frame-inf",
+        "dt-nan"])
+def test_checkpoint_values_checked(tmp_path, checkpointed_run, values, message):
+    """A valid hash over values no run has: refused, the output untouched."""
+    h5, data = checkpointed_run
+    ckpt = tmp_path / "edited.ckpt"
+    ckpt.write_bytes(patched_checkpoint(data, **values))
+    out = tmp_path / "run.h5"
+    out.write_bytes(h5.read_bytes())
+    before = sha256(out)
+    r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", out])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr == f"wake-run: {ckpt}: unusable checkpoint: {message}\n", r.stderr
+    assert sha256(out) == before
+
+
+@pytest.mark.parametrize("interval", [0.0, 1e-300])
+def test_checkpoint_interval_too_small(tmp_path, checkpointed_run, interval):
+    """A stored interval of 0 spun the frame-time loop for ever."""
+    h5, data = checkpointed_run
+    ckpt = tmp_path / "edited.ckpt"
+    ckpt.write_bytes(patched_checkpoint(data, output_interval=interval))
+    out = tmp_path / "new.h5"
+    r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", out], timeout=60)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {ckpt}: unusable checkpoint: "), r.stderr
+    assert not out.exists()
+
+
+def test_resume_onto_another_runs_file(tmp_path, checkpointed_run):
+    """Run B: same scene name, variant and counts, another viscosity. Resuming run A's checkpoint
+    with --out B appended A's state after B's frames under B's /parameters."""
+    _, data = checkpointed_run
+    ckpt = tmp_path / "a.ckpt"
+    ckpt.write_bytes(data)
+    out = tmp_path / "b.h5"
+    r = run([SCENES / "dam_break_quick.json", "--steps", "2", "--quiet", "--threads", "2",
+             "--set", "fluid.viscosity_alpha=0.03", "--out", out])
+    assert r.returncode == 0, r.stderr
+    before = sha256(out)
+    r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", out])
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert r.stderr.startswith(f"wake-run: {out}: holds another scene: its resolved scene "
+                               "(hash "), r.stderr
+    assert "first at /fluid/viscosity_alpha: give --out a new file" in r.stderr, r.stderr
+    assert sha256(out) == before
+
+
 def test_checkpoint_missing(tmp_path):
     ckpt = tmp_path / "none.ckpt"
     r = run(["--resume", ckpt, "--steps", "4", "--quiet", "--out", tmp_path / "x.h5"])
@@ -447,6 +720,106 @@ def _file_size_limit(n):
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # write() then fails with EFBIG
         resource.setrlimit(resource.RLIMIT_FSIZE, (n, n))
     return limit
+
+
+def test_checkpoint_write_fails(tmp_path):
+    """A checkpoint that cannot be written (2.3 MB file size limit; the checkpoint is 2.4 MB) stops
+    the run: status "failed" with the reason, no checkpoint or .tmp left, frames readable. (The
+    output is 2.2 MB by then: the limit sits between the two.)"""
+    out = tmp_path / "run.h5"
+    r = subprocess.run([str(WAKE_RUN), str(SCENES / "dam_break_quick.json"), "--steps", "4",
+                        "--quiet", "--threads", "2", "--checkpoint-every", "1", "--out", str(out)],
+                       capture_output=True, text=True, timeout=120,
+                       preexec_fn=_file_size_limit(2_300_000))
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    ckpt = Path(str(out) + ".ckpt")
+    assert r.stderr == f"wake-run: {out}: {ckpt}.tmp: write failed (disk full?)\n", r.stderr
+    assert not ckpt.exists() and not Path(str(ckpt) + ".tmp").exists()
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "failed"
+        assert f.attrs["message"] == f"{ckpt}.tmp: write failed (disk full?)"
+        assert len(assert_frames_good(f)) >= 1
+
+
+@pytest.mark.parametrize("key,value,bound", [
+    ("fluid.gravity", [0.0, 0.0, -1e300], "the force bound (a_max = inf m/s^2)"),
+], ids=["gravity-1e300"])
+def test_step_that_does_not_advance_the_clock(tmp_path, key, value, bound):
+    """dt = 0 'completed' --steps 2 at t = 0 and spun for ever under --time: now a fault at the
+    first step, naming the bound."""
+    doc = scene("dam_break_quick")
+    _set(doc, key, value)
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(doc))
+    out = tmp_path / "scene.h5"
+    r = run([path, "--time", "0.1", "--quiet", "--out", out], timeout=60)
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert r.stderr == ("wake-run: fault after 1 steps, t = 0 s, 1 frames: step 1 (t = 0 s): time "
+                        "step dt = 0 s does not advance the clock; allowed: the smallest time step "
+                        f"1.42857e-09 s (1e-6 h / c), set by {bound}\n"), r.stderr
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "fault"
+        assert assert_frames_good(f) == [0]
+
+
+def test_path_segment_that_stalls_the_clock(tmp_path):
+    """A waypoint 1e-300 s after the start: the body's speed overflows, the step is 0."""
+    doc = scene("cylinder_moving_quick")
+    doc["obstacles"][0]["motion"] = {"type": "path", "waypoints": [
+        {"time": 0, "offset": [0, 0, 0]}, {"time": 1e-300, "offset": [0.1, 0, 0]},
+        {"time": 6, "offset": [0.1, 0, 0]}]}
+    r, _, out = run_scene(tmp_path, doc, steps=3)
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert "time step dt = 0 s does not advance the clock" in r.stderr, r.stderr
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "fault"
+
+
+def test_sigterm_during_the_start_settling(tmp_path):
+    """SIGTERM waited for the settling to end (28 s for 3 s of it): now it stops within a step."""
+    doc = scene("hydrostatic_quick")
+    doc["time"]["relaxation_time"] = 20.0
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(doc))
+    out = tmp_path / "run.h5"
+    p = subprocess.Popen([str(WAKE_RUN), str(path), "--steps", "2", "--quiet", "--threads", "2",
+                          "--out", str(out)], stderr=subprocess.PIPE, text=True)
+    time.sleep(4.0)  # building the scene takes about a second; then it settles
+    assert p.poll() is None, p.stderr.read()
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=30)
+    assert time.monotonic() - t0 < 10, "the settling did not stop promptly"
+    assert p.returncode == 130, (p.returncode, err)
+    assert err.startswith("wake-run: interrupted: stopped by a signal while settling the start "
+                          "(time.relaxation_time), at "), err
+    assert err.endswith("; nothing was written\n"), err
+    assert not out.exists()
+
+
+def _address_space_limit(n):
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (n, n))
+    return limit
+
+
+def test_out_of_memory_is_reported(tmp_path):
+    """Under a 512 MB address-space limit, a scene a machine of 4 GB could hold (3.1e6 particles,
+    1.0 GB peak without the limit) exhausts it while it is built: a message and exit code 1, not
+    std::terminate's abort."""
+    doc = scene("dam_break_quick")
+    doc["discretisation"]["spacing"] = 0.004
+    doc["discretisation"]["support_radius"] = 0.008
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(doc))
+    out = tmp_path / "run.h5"
+    r = subprocess.run([str(WAKE_RUN), str(path), "--steps", "1", "--quiet", "--threads", "1",
+                        "--out", str(out)], capture_output=True, text=True, timeout=300,
+                       preexec_fn=_address_space_limit(512 << 20))
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    assert "terminate called" not in r.stderr
+    assert r.stderr.startswith("wake-run: out of memory (std::bad_alloc): the run needs more "
+                               "memory than this machine gives it"), r.stderr
 
 
 def test_output_write_fails_mid_run(tmp_path):
