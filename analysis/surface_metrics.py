@@ -27,7 +27,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from analysis import sph_kernels
-from analysis.wake_metrics import in_box
+from analysis.wake_metrics import in_box, neighbour_pairs
 from analysis.wake_results import read_run
 
 
@@ -50,34 +50,49 @@ def colour_field(x: np.ndarray, volume: np.ndarray, h: float, kernel: str = "cub
     return c, grad
 
 
-def surface_curvature(x, volume, h, threshold=None, max_curvature=None, kernel="cubic_spline"):
+def surface_curvature(x, volume, h, threshold=None, max_curvature=None, kernel="cubic_spline", pairs=None):
     """Surface flags (N,) bool, unit normals (N, 3) (0 off the surface) and kappa (N,) 1/m (0 off).
 
     x (N, 3) m, volume (N,) m^3, h the support radius; threshold l0 and max_curvature as the
     scene's surface_tension section: None or 0 (what a run records for "default") give 0.5/h and
     4/h, as SurfaceTensionParameters::thresholdFor / maxCurvatureFor; kernel the run's
-    (analysis/sph_kernels.py).
+    (analysis/sph_kernels.py); pairs the unordered neighbour pairs (wake_metrics.neighbour_pairs)
+    if already at hand.
     """
     x = np.asarray(x, float)
-    volume = np.broadcast_to(np.asarray(volume, float), (len(x),))
+    n = len(x)
+    volume = np.broadcast_to(np.asarray(volume, float), (n,))
     l0 = threshold if threshold else 0.5 / h
     kmax = max_curvature if max_curvature else 4.0 / h
-    _, grad = colour_field(x, volume, h, kernel)
+    i, j = neighbour_pairs(x, h) if pairs is None else pairs
+    # Component by component on contiguous (P,) arrays: strided (P, 3) columns cost more than the sums.
+    xt = np.ascontiguousarray(x.T)
+    xij = [xt[a][i] - xt[a][j] for a in range(3)]
+    r2 = xij[0] ** 2 + xij[1] ** 2 + xij[2] ** 2
+    f = sph_kernels.grad_factor(np.sqrt(r2), h, kernel)  # grad_i W_ij = x_ij f
+    fj, fi = f * volume[j], f * volume[i]
+    # Each pair once: grad c_i gains V_j grad_i W_ij, grad c_j gains V_i grad_j W_ji = -V_i grad_i W_ij.
+    grad = np.stack([np.bincount(i, weights=fj * c, minlength=n) - np.bincount(j, weights=fi * c, minlength=n)
+                     for c in xij], axis=1)
     g = np.linalg.norm(grad, axis=1)
     on = g > l0
-    n = np.where(on[:, None], grad / np.where(on, g, 1.0)[:, None], 0.0)
-    i, j, xij = _pairs(x, h)
-    keep = on[i] & on[j]  # only surface particles need kappa; only B neighbours enter the sums
-    i, j, xij = i[keep], j[keep], xij[keep]
-    gw = xij * (sph_kernels.grad_factor(np.linalg.norm(xij, axis=1), h, kernel) * volume[j])[:, None]
-    num = np.einsum("ij,ij->i", n[i] - n[j], gw)
-    tangential = xij - n[i] * np.einsum("ij,ij->i", xij, n[i])[:, None]
-    den = np.einsum("ij,ij->i", tangential, gw)
-    num = np.bincount(i, weights=num, minlength=len(x))
-    den = np.bincount(i, weights=den, minlength=len(x))
-    div = np.divide(2.0 * num, den, out=np.zeros(len(x)), where=den != 0.0)
+    normal = np.where(on[:, None], grad / np.where(on, g, 1.0)[:, None], 0.0)
+    keep = np.nonzero(on[i] & on[j])[0]  # only surface particles need kappa; only B neighbours enter
+    i, j, fi, fj, r2 = i[keep], j[keep], fi[keep], fj[keep], r2[keep]
+    xij = [c[keep] for c in xij]
+    nt = np.ascontiguousarray(normal.T)
+    # With gradW = x_ij f: (n_i - n_j).gradW is the same seen from i and from j (x_ji = -x_ij,
+    # n_j - n_i = -(n_i - n_j)); the tangential term (x_ij - (x_ij.n) n).gradW =
+    # f (|x_ij|^2 - (x_ij.n)^2) takes each end's own normal.
+    ni = sum(xij[a] * nt[a][i] for a in range(3))
+    nj = sum(xij[a] * nt[a][j] for a in range(3))
+    num = ni - nj
+    num = np.bincount(i, weights=num * fj, minlength=n) + np.bincount(j, weights=num * fi, minlength=n)
+    den = (np.bincount(i, weights=(r2 - ni**2) * fj, minlength=n)
+           + np.bincount(j, weights=(r2 - nj**2) * fi, minlength=n))
+    div = np.divide(2.0 * num, den, out=np.zeros(n), where=den != 0.0)
     kappa = np.where(on, np.clip(-div, -kmax, kmax), 0.0)
-    return on, n, kappa
+    return on, normal, kappa
 
 
 def frame_volumes(frame: dict, params: dict) -> np.ndarray:
@@ -97,21 +112,34 @@ def frame_region(frame: dict):
     return None
 
 
-def surface_stats(frame: dict, params: dict, region=None) -> dict:
-    """Surface particles inside `region` = (min, max) (None: all) and their |kappa| statistics."""
-    h = params["discretisation"]["support_radius"]
-    st = params.get("surface_tension", {})
-    x = np.asarray(frame["positions"], float)
-    on, _, kappa = surface_curvature(x, frame_volumes(frame, params), h, st.get("threshold"),
-                                     st.get("max_curvature"), sph_kernels.kernel_of(params))
-    sel = on if region is None else on & in_box(x, *region)
-    k = np.abs(kappa[sel])
+def curvature_stats(on, kappa, sel, time=math.nan) -> dict:
+    """Surface particles among `sel` and their |kappa| statistics."""
+    k = np.abs(kappa[on & sel])
     return {
-        "time": float(frame.get("time", math.nan)),
-        "surface_count": int(sel.sum()),
+        "time": float(time),
+        "surface_count": int(k.size),
         "mean_abs_curvature": float(k.mean()) if k.size else math.nan,
         "p95_abs_curvature": float(np.percentile(k, 95)) if k.size else math.nan,
     }
+
+
+def surface_stats(frame: dict, params: dict, region=None) -> dict:
+    """Surface particles inside `region` = (min, max) (None: all) and their |kappa| statistics.
+
+    With a region only the liquid within 2 h of it is evaluated: kappa of a particle in it needs
+    the normals of its neighbours within h, and those need the colour gradient of theirs, so the
+    values there are those over all the liquid (summed in another order)."""
+    h = params["discretisation"]["support_radius"]
+    st = params.get("surface_tension", {})
+    x = np.asarray(frame["positions"], float)
+    volume = frame_volumes(frame, params)
+    if region is not None:
+        near = in_box(x, np.asarray(region[0]) - 2 * h, np.asarray(region[1]) + 2 * h)
+        x, volume = x[near], volume[near]
+    on, _, kappa = surface_curvature(x, volume, h, st.get("threshold"),
+                                     st.get("max_curvature"), sph_kernels.kernel_of(params))
+    sel = np.ones(len(x), bool) if region is None else in_box(x, *region)
+    return curvature_stats(on, kappa, sel, frame.get("time", math.nan))
 
 
 def run_surface_stats(run, region=None) -> list[dict]:

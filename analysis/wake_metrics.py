@@ -23,18 +23,38 @@ from analysis import sph_kernels
 from analysis.wake_results import read_run
 
 
-def velocity_gradient(x, v, volume, h, kernel="cubic_spline"):
-    """Corrected SPH velocity gradient G_i[a, b] = d v_a / d x_b, shape (N, 3, 3), with the run's
-    kernel (analysis/sph_kernels.py)."""
+def neighbour_pairs(x, h):
+    """Unordered pairs (i, j), i < j, with |x_i - x_j| <= h, as two index arrays."""
     pairs = cKDTree(x).query_pairs(h, output_type="ndarray")
-    i, j = np.concatenate([pairs[:, 0], pairs[:, 1]]), np.concatenate([pairs[:, 1], pairs[:, 0]])
-    xij = x[i] - x[j]
-    grad = xij * sph_kernels.grad_factor(np.linalg.norm(xij, axis=1), h, kernel)[:, None]  # grad_i W_ij
-    vol = volume[j][:, None, None]
-    g = np.zeros((len(x), 3, 3))
-    m = np.zeros((len(x), 3, 3))
-    np.add.at(g, i, vol * (v[j] - v[i])[:, :, None] * grad[:, None, :])
-    np.add.at(m, i, vol * (x[j] - x[i])[:, :, None] * grad[:, None, :])
+    return pairs[:, 0].astype(np.intp), pairs[:, 1].astype(np.intp)
+
+
+def velocity_gradient(x, v, volume, h, kernel="cubic_spline", pairs=None):
+    """Corrected SPH velocity gradient G_i[a, b] = d v_a / d x_b, shape (N, 3, 3), with the run's
+    kernel (analysis/sph_kernels.py); pairs: neighbour_pairs(x, h) if already at hand."""
+    n = len(x)
+    i, j = neighbour_pairs(x, h) if pairs is None else pairs
+    # Component by component on contiguous (P,) arrays: strided (P, 3) columns cost more than the sums.
+    xt, vt = np.ascontiguousarray(np.asarray(x, float).T), np.ascontiguousarray(np.asarray(v, float).T)
+    xij = [xt[a][i] - xt[a][j] for a in range(3)]
+    f = sph_kernels.grad_factor(np.sqrt(xij[0] ** 2 + xij[1] ** 2 + xij[2] ** 2), h, kernel)  # grad_i W_ij = x_ij f
+    # Each pair once: grad_j W_ji = -grad_i W_ij and v_i - v_j = -(v_j - v_i), so particle j gets
+    # V_i times the term particle i gets V_j times; the sums by bincount (np.add.at is far slower).
+    fj, fi = f * volume[j], f * volume[i]
+    gj = [c * fj for c in xij]  # V_j grad_i W_ij
+    gi = [c * fi for c in xij]
+    dv = [vt[a][j] - vt[a][i] for a in range(3)]
+    g = np.empty((n, 3, 3))
+    m = np.empty((n, 3, 3))
+    for a in range(3):
+        for b in range(3):
+            g[:, a, b] = (np.bincount(i, weights=dv[a] * gj[b], minlength=n)
+                          + np.bincount(j, weights=dv[a] * gi[b], minlength=n))
+            if b >= a:  # (x_j - x_i) (x) x_ij f is symmetric
+                m[:, a, b] = -(np.bincount(i, weights=xij[a] * gj[b], minlength=n)
+                               + np.bincount(j, weights=xij[a] * gi[b], minlength=n))
+            else:
+                m[:, a, b] = m[:, b, a]
     # Correction: G L^-1 with L = sum V (x_j - x_i) (x) gradW, the identity on a full neighbourhood.
     eye = np.broadcast_to(np.eye(3), m.shape)
     ok = np.abs(np.linalg.det(m)) > 1e-6
@@ -42,9 +62,9 @@ def velocity_gradient(x, v, volume, h, kernel="cubic_spline"):
     return np.einsum("nab,nbc->nac", g, np.linalg.inv(m))
 
 
-def vorticity(x, v, volume, h, kernel="cubic_spline"):
+def vorticity(x, v, volume, h, kernel="cubic_spline", pairs=None):
     """omega = curl v, shape (N, 3), 1/s."""
-    g = velocity_gradient(x, v, volume, h, kernel)
+    g = velocity_gradient(x, v, volume, h, kernel, pairs)
     return np.stack([g[:, 2, 1] - g[:, 1, 2], g[:, 0, 2] - g[:, 2, 0], g[:, 1, 0] - g[:, 0, 1]], axis=1)
 
 
@@ -67,19 +87,28 @@ def ring_coherence(x, omega, axis_point, axis_dir, r_min, r_max):
     return float(abs(np.einsum("ij,ij->i", omega[sel], e_theta).sum()) / total) if total > 0 else float("nan")
 
 
-def frame_metrics(frame, h, rest_density, mass, box, axis_point, axis_dir, annulus, kernel="cubic_spline"):
-    x, v = frame["positions"], frame["velocities"]
-    volume = mass / frame["density"]
-    omega = vorticity(x, v, volume, h, kernel)
+def box_metrics(x, volume, omega, box, axis_point, axis_dir, annulus) -> dict:
+    """Liquid count, enstrophy, mean |omega| and ring coherence of the particles in `box`."""
     sel = in_box(x, *box)
     w = np.linalg.norm(omega[sel], axis=1)
     return {
-        "time": float(frame["time"]),
         "liquid_in_box": int(sel.sum()),
         "enstrophy": float(0.5 * np.sum(volume[sel] * w**2)),
         "mean_abs_vorticity": float(w.mean()) if w.size else float("nan"),
         "ring_coherence": ring_coherence(x[sel], omega[sel], axis_point, axis_dir, *annulus),
     }
+
+
+def frame_metrics(frame, h, rest_density, mass, box, axis_point, axis_dir, annulus, kernel="cubic_spline"):
+    """Enstrophy, mean |omega| and ring coherence of the liquid in `box`. The vorticity is
+    evaluated on the liquid within h of the box only: its particles' neighbourhoods are complete
+    there, so the sums are those over all the liquid (in another order)."""
+    x, v = np.asarray(frame["positions"], float), np.asarray(frame["velocities"], float)
+    volume = mass / np.asarray(frame["density"], float)
+    near = in_box(x, np.asarray(box[0]) - h, np.asarray(box[1]) + h)
+    x, v, volume = x[near], v[near], volume[near]
+    omega = vorticity(x, v, volume, h, kernel)
+    return dict(time=float(frame["time"]), **box_metrics(x, volume, omega, box, axis_point, axis_dir, annulus))
 
 
 def main(argv=None):

@@ -76,19 +76,28 @@ def rank_entries(entries: dict) -> list[dict]:
             for v, s, a, b, c in zip(names, scores, near, surf, cost)]
 
 
-def collect_entries(runs: dict, skip: float = 0.3) -> dict:
+def collect_entries(runs: dict, skip: float = 0.3, wakes: dict | None = None, costs: dict | None = None) -> dict:
     """variant -> the three numbers, from each run (variant -> HDF5 path). Runs without an
-    obstacle are left out."""
+    obstacle are left out. wakes {variant: NearWake or None} and costs {variant: ms}, if given,
+    are the runs' near-wake samples and step costs already at hand (analysis/wake_summary.py)."""
     entries = {}
     for variant, path in runs.items():
-        try:
-            nw = collect(path, skip)
-        except SystemExit:
+        if wakes is not None:
+            nw = wakes.get(variant)
+        else:
+            try:
+                nw = collect(path, skip)
+            except SystemExit:
+                nw = None
+        if nw is None:
             continue
-        try:
-            cost = median_stage_ms(read_run(path))["total"]
-        except ValueError:
-            cost = math.nan
+        if costs is not None and variant in costs:
+            cost = costs[variant]
+        else:
+            try:
+                cost = median_stage_ms(read_run(path))["total"]
+            except ValueError:
+                cost = math.nan
         entries[variant] = {"ratios": near_wake_ratios(probe_stats(nw)),
                             "surface": surface_stats(nw)["elevation_rms_over_d"], "cost": cost}
     return entries
@@ -102,9 +111,11 @@ def _rank(r) -> str:
     return "-" if r is None else str(r)
 
 
-def ranking_report(runs: dict, out: Path, skip: float = 0.3) -> str:
-    """Writes OUT.md/.csv/.tex and returns the Markdown table ('' when no run has an obstacle)."""
-    ranked = rank_entries(collect_entries(runs, skip))
+def ranking_report(runs: dict, out: Path, skip: float = 0.3, wakes: dict | None = None,
+                   costs: dict | None = None) -> str:
+    """Writes OUT.md/.csv/.tex and returns the Markdown table ('' when no run has an obstacle);
+    wakes and costs as collect_entries."""
+    ranked = rank_entries(collect_entries(runs, skip, wakes, costs))
     if not ranked:
         return ""
     rows = [[r["variant"]] + [_cell(r["ratios"][x]) for x in REFERENCE_V_RMS]

@@ -61,6 +61,19 @@ def _read_group(g) -> dict:
     return out
 
 
+def read_frame_fields(group, fields) -> dict:
+    """The datasets named in `fields` that the frame group has, as numpy arrays, and all of its
+    attributes: what an analysis needs of a frame without its element groups."""
+    out = {k: group[k][()] for k in fields if k in group}
+    out.update({k: group.attrs[k] for k in group.attrs.keys()})
+    return out
+
+
+def frame_times(f) -> np.ndarray:
+    """Time (s) of every frame of an open wake-run file, in frame order."""
+    return np.array([float(f["frames"][n].attrs["time"]) for n in sorted(f["frames"].keys())])
+
+
 def flow_direction(parameters: dict) -> np.ndarray:
     """Unit vector of the flow past the obstacles: +x in a channel, else the scene's
     flow_velocity (v0 of the liquid relative to the obstacles, Eq. 4)."""

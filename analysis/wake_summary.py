@@ -24,7 +24,10 @@ writes OUT.md, OUT.csv, OUT.tex and OUT.png. Runs are RESULTS_DIR/<scene>_<varia
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
+
+import h5py
 
 import matplotlib
 
@@ -32,13 +35,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from analysis import near_wake_probes, sph_kernels  # noqa: E402
 from analysis.figures import save_figure  # noqa: E402
 from analysis.near_wake import near_wake_report  # noqa: E402
+from analysis.run_pool import map_runs  # noqa: E402
 from analysis.wake_ranking import ranking_report  # noqa: E402
-from analysis.surface_metrics import frame_region, surface_stats  # noqa: E402
+from analysis.surface_metrics import curvature_stats, frame_region, frame_volumes, surface_curvature  # noqa: E402
 from analysis.table_writer import write_tables  # noqa: E402
-from analysis.wake_metrics import frame_metrics, in_box  # noqa: E402
-from analysis.wake_results import flow_direction, read_run, scene_run_paths  # noqa: E402
+from analysis.wake_metrics import box_metrics, in_box, neighbour_pairs, vorticity  # noqa: E402
+from analysis.wake_results import (flow_direction, frame_times, median_stage_ms, read_frame_fields,  # noqa: E402
+                                   read_run, scene_run_paths)
 
 VARIANT_ORDER = ("wcsph", "vortex_particle", "filament", "filament_st", "wcsph_st",
                  "vorticity_confinement", "micropolar",
@@ -60,37 +66,97 @@ def sampled_frames(count: int, max_frames: int) -> list[int]:
     return sorted(set(np.round(np.linspace(0, count - 1, max_frames)).astype(int).tolist()))
 
 
-def run_series(path, max_frames: int = MAX_FRAMES) -> list[dict]:
-    """One row per sampled frame (sampled_frames) that has a wake region: the metrics of the
-    module docstring."""
-    run = read_run(path)
-    p = run.parameters
-    h = p["discretisation"]["support_radius"]
-    s = p["discretisation"]["spacing"]
-    rho0 = p["fluid"]["rest_density"]
-    axis = flow_direction(p)
-    steps = run.steps
-    alive = steps.get("filaments_alive", 0 * steps["step"]) + steps.get("vortex_particles", 0 * steps["step"])
-    rows = []
-    for k in sampled_frames(len(run.frame_names), max_frames):
-        fr = run.frame(k)
+SERIES_FIELDS = ("positions", "velocities", "density")
+
+
+class _SeriesMetrics:
+    """The per-frame metrics of the module docstring, for the frames a run's pass hands over."""
+
+    def __init__(self, run):
+        p = run.parameters
+        self.params = p
+        self.h = p["discretisation"]["support_radius"]
+        self.kernel = sph_kernels.kernel_of(p)
+        self.axis = flow_direction(p)
+        steps = run.steps
+        self.steps = steps["step"]
+        self.alive = (steps.get("filaments_alive", 0 * steps["step"])
+                      + steps.get("vortex_particles", 0 * steps["step"]))
+
+    def row(self, fr: dict):
+        """The metrics of frame `fr`, or None when it has no wake region or no liquid in it."""
         region = frame_region(fr)
         if region is None:
-            continue
+            return None
         lo, hi = region
         x = np.asarray(fr["positions"], float)
         inside = in_box(x, lo, hi)
         if not inside.any():
-            continue
+            return None
         centre = 0.5 * (lo + hi)
         centre[2] = float(np.median(x[inside, 2]))
-        width = 0.5 * float(np.max((hi - lo)[np.abs(axis) < 0.5]))
-        row = frame_metrics(fr, h, rho0, rho0 * s**3, (lo, hi), centre, axis, (0.0, width))
-        row.update(surface_stats(fr, p, region))
-        at = np.searchsorted(steps["step"], fr.get("step", 0))
-        row["elements_alive"] = float(alive[min(at, len(alive) - 1)]) if len(alive) else 0.0
-        rows.append(row)
-    return rows
+        width = 0.5 * float(np.max((hi - lo)[np.abs(self.axis) < 0.5]))
+        # One neighbour search per frame, on the liquid within 2 h of Cv: the vorticity there
+        # needs the neighbours within h, the curvature their normals, whose own sums reach 2 h.
+        near = in_box(x, lo - 2 * self.h, hi + 2 * self.h)
+        x = x[near]
+        v = np.asarray(fr["velocities"], float)[near]
+        volume = frame_volumes(fr, self.params)[near]
+        pairs = neighbour_pairs(x, self.h)
+        omega = vorticity(x, v, volume, self.h, self.kernel, pairs)
+        row = {"time": float(fr["time"])}
+        row.update(box_metrics(x, volume, omega, (lo, hi), centre, self.axis, (0.0, width)))
+        st = self.params.get("surface_tension", {})
+        on, _, kappa = surface_curvature(x, volume, self.h, st.get("threshold"), st.get("max_curvature"),
+                                         self.kernel, pairs)
+        row.update(curvature_stats(on, kappa, in_box(x, lo, hi), fr["time"]))
+        at = np.searchsorted(self.steps, fr.get("step", 0))
+        row["elements_alive"] = float(self.alive[min(at, len(self.alive) - 1)]) if len(self.alive) else 0.0
+        return row
+
+
+def analyse_run(path, report=None, max_frames: int = MAX_FRAMES, skip: float = 0.3) -> dict:
+    """Everything the summary needs of one run, each frame read once: {"rows": the metrics of the
+    sampled frames (sampled_frames) that have a wake region, "near_wake": the near-wake samples of
+    the frames after `skip` (analysis/near_wake_probes.py; None without an obstacle), "cost": the
+    median ms per step}. report(text), if given, hears which frame is being read."""
+    run = read_run(path)
+    metrics = _SeriesMetrics(run)
+    rows, sampler = [], None
+    try:
+        cost = median_stage_ms(run)["total"]
+    except ValueError:
+        cost = math.nan
+    if not run.frame_names:
+        return {"rows": rows, "near_wake": None, "cost": cost}
+    with h5py.File(run.path, "r") as f:
+        times = frame_times(f)
+        frames = f["frames"]
+        sampled = set(sampled_frames(len(times), max_frames))
+        after = near_wake_probes.sampled_after(times, skip)
+        fields = tuple(dict.fromkeys(SERIES_FIELDS + near_wake_probes.FIELDS))
+        frame0 = read_frame_fields(frames[run.frame_names[0]], fields)
+        try:
+            sampler = near_wake_probes.NearWakeSampler(run, frame0, f["boundary/positions"][()],
+                                                       f["boundary/body"][()], len(after))
+        except SystemExit:
+            sampler = None
+        slot = {i: k for k, i in enumerate(after)} if sampler else {}
+        for i in sorted(sampled | set(slot)):
+            if report:
+                report(f"frame {i + 1}/{len(times)}")
+            fr = frame0 if i == 0 else read_frame_fields(frames[run.frame_names[i]], fields)
+            if i in sampled and (row := metrics.row(fr)) is not None:
+                rows.append(row)
+            if i in slot:
+                sampler.add(slot[i], fr)
+    return {"rows": rows, "near_wake": sampler.result() if sampler else None, "cost": cost}
+
+
+def run_series(path, max_frames: int = MAX_FRAMES) -> list[dict]:
+    """One row per sampled frame (sampled_frames) that has a wake region: the metrics of the
+    module docstring."""
+    return analyse_run(path, max_frames=max_frames)["rows"]
 
 
 def second_half_means(rows: list[dict]) -> dict:
@@ -109,13 +175,15 @@ def runs_of(results: Path, scene: str) -> dict:
     return scene_run_paths(results, scene, VARIANT_ORDER)
 
 
-def summarise(results, scene, out) -> str:
+def summarise(results, scene, out, jobs=None) -> str:
+    """Writes the tables and figures of the module docstring for the runs of `scene` in
+    `results`, the runs analysed on `jobs` processes (default: analysis/run_pool.default_jobs)."""
     results, out = Path(results), Path(out)
     runs = runs_of(results, scene)
     if not runs:
         raise SystemExit(f"wake_summary: no {scene}_<variant>.h5 in {results}")
-    series = {v: run_series(p) for v, p in runs.items()}
-    series = {v: r for v, r in series.items() if r}
+    analysed = map_runs(analyse_run, runs, jobs, label=f"wake_summary {scene}")
+    series = {v: a["rows"] for v, a in analysed.items() if a["rows"]}
     if not series:
         raise SystemExit(f"wake_summary: the {scene} runs have no frame with a wake region")
     table = []
@@ -134,8 +202,10 @@ def summarise(results, scene, out) -> str:
     axes.flat[-1].axis("off")
     fig.suptitle(f"wake metrics in Cv - {scene}")
     save_figure(fig, out.with_suffix(".png"))
-    near = near_wake_report(runs, out.with_name(out.name + "_near_wake"))
-    ranking = ranking_report(runs, out.with_name(out.name + "_ranking"))
+    wakes = {v: a["near_wake"] for v, a in analysed.items()}
+    costs = {v: a["cost"] for v, a in analysed.items()}
+    near = near_wake_report(runs, out.with_name(out.name + "_near_wake"), wakes=wakes)
+    ranking = ranking_report(runs, out.with_name(out.name + "_ranking"), wakes=wakes, costs=costs)
     return (md + ("\nNear wake (analysis/near_wake.py):\n\n" + near if near else "")
             + ("\nRanking (analysis/wake_ranking.py):\n\n" + ranking if ranking else ""))
 
@@ -145,8 +215,10 @@ def main(argv=None):
     ap.add_argument("results", type=Path)
     ap.add_argument("--scene", required=True)
     ap.add_argument("--out", type=Path, required=True, help="prefix of the .md/.csv/.tex/.png files")
+    ap.add_argument("--jobs", type=int, default=None,
+                    help="runs analysed at once (default: the usable cores, at most 2)")
     a = ap.parse_args(argv)
-    print(summarise(a.results, a.scene, a.out))
+    print(summarise(a.results, a.scene, a.out, a.jobs))
 
 
 if __name__ == "__main__":

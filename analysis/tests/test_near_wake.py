@@ -19,7 +19,7 @@ CENTRE = (2.5, 2.0)
 SPACING, DEPTH = 0.25, 1.5
 
 
-def write_wake(path, seconds=12.0, dt=0.1, moving=False):
+def write_wake(path, seconds=20.0, dt=0.1, moving=False):
     """A channel run in wake-run's layout (only what near_wake reads). moving: the body is towed
     at -U through resting liquid instead, so the relative flow is the same."""
     f_shed = ST * U / D
@@ -91,11 +91,11 @@ def test_probe_statistics_match_the_closed_form(channel_wake):
     rows = {(r["x_over_d"], r["y_over_d"]): r for r in near_wake.probe_stats(channel_wake)}
     for xd in (1.0, 2.0, 5.0, 10.0):
         r = rows[(xd, 0.0)]
-        assert r["samples"] == 121
+        assert r["samples"] == 201
         # The probe averages x within 1.5 spacings: exp(-x/L) is curved, so allow 2 %.
         assert r["deficit"] == pytest.approx(DEFICIT * math.exp(-xd * D / L_DECAY), rel=0.02)
         assert r["u_rms"] == pytest.approx(0.0, abs=1e-12)
-        # 12 s hold 3.6 periods: the sample std of a sine over a non-integer number of periods
+        # 20 s hold 6 periods (201 samples, one more than 6 periods' worth): the sample std
         # differs from A / sqrt 2 by under 2 %.
         assert r["v_rms"] == pytest.approx(A / math.sqrt(2) / U, rel=0.02)
         assert r["strouhal"] == pytest.approx(ST, abs=0.01)
@@ -105,16 +105,24 @@ def test_wake_strouhal_and_surface(channel_wake):
     s = near_wake.summary(channel_wake)
     assert s["strouhal"] == pytest.approx(ST, abs=0.005)
     assert s["strouhal_band"] == near_wake.experimental_strouhal(channel_wake.nominal_reynolds)
-    assert s["strouhal_resolution"] == pytest.approx(0.5 * D / (U * 12.0), rel=0.02)
+    assert s["strouhal_resolution"] == pytest.approx(0.5 * D / (U * 20.0), rel=0.02)
     assert s["elevation_rms"] == pytest.approx(ETA / math.sqrt(2), rel=0.03)
     assert s["elevation_peak_hz"] == pytest.approx(F_SURFACE, abs=0.02)
 
 
-def test_strouhal_needs_two_recorded_periods(tmp_path):
-    short = near_wake.collect(write_wake(tmp_path / "short.h5", seconds=5.0), skip=0.0)
+def test_strouhal_needs_five_periods_of_the_detected_frequency(tmp_path):
+    """12 s at 0.3 Hz hold 3.6 periods: the peak is found (0.3 Hz) but St is not given, and the
+    note says why; per probe as in the summary."""
+    short = near_wake.collect(write_wake(tmp_path / "short.h5", seconds=12.0), skip=0.0)
     s = near_wake.summary(short)
-    assert s["periods_recorded"] == pytest.approx(1.5)
-    assert math.isnan(s["strouhal"])
+    assert s["periods_recorded"] == pytest.approx(12.0 * 0.2 * U / D)
+    assert s["frequency"] == pytest.approx(ST * U / D, abs=0.01)
+    assert s["strouhal_periods"] == pytest.approx(3.6, abs=0.05)
+    assert math.isnan(s["strouhal"]) and "fewer than 5" in s["strouhal_note"]
+    assert all(math.isnan(r["strouhal"]) for r in near_wake.probe_stats(short))
+    longer = near_wake.summary(near_wake.collect(write_wake(tmp_path / "long.h5", seconds=17.0), skip=0.0))
+    assert longer["strouhal_periods"] >= 5.0 and longer["strouhal"] == pytest.approx(ST, abs=0.01)
+    assert longer["strouhal_note"] == ""
 
 
 def test_towed_body_gives_the_same_statistics_in_its_frame(tmp_path):

@@ -1,5 +1,7 @@
 """The wake summary of a results folder: every variant's row is the second-half mean of the same
 per-frame metrics computed directly (wake_metrics, surface_metrics), in the frame's own Cv."""
+import csv
+
 import matplotlib.image as mpimg
 import numpy as np
 
@@ -73,12 +75,13 @@ def test_near_wake_table_is_written_per_variant(tmp_path):
     out = tmp_path / "summary"
     md = ws.summarise(results, "cylinder_static_quick", out)
     assert "Near wake" in md
-    table = (tmp_path / "summary_near_wake.csv").read_text().splitlines()
-    assert [r.split(",")[0] for r in table[1:]] == list(VARIANTS)
+    with open(tmp_path / "summary_near_wake.csv") as fh:
+        table = list(csv.reader(fh))
+    assert [r[0] for r in table[1:]] == list(VARIANTS)
     nw = near_wake.collect(results / "cylinder_static_quick_filament.h5")
     direct = near_wake.summary(nw)["v_rms_2"]
-    row = next(r for r in table if r.startswith("filament,")).split(",")
-    assert float(row[near_wake.NEAR_WAKE_HEADERS.index("v'rms/U x/D=2")]) == float(f"{direct:.3f}")
+    row = next(r for r in table if r[0] == "filament")
+    assert float(row[table[0].index("v'rms/U x/D=2 total v")]) == direct
     assert direct > 0.0  # the synthetic swirl moves v at x/D = 2
     img = mpimg.imread(tmp_path / "summary_near_wake.png")
     assert img.std() > 0.01
