@@ -392,7 +392,9 @@ void requireParticleBudget(const SceneConfig& s) {
     inner *= n;
     outer *= n + walls * s.tank.wall_layers;
   }
-  requireParticleMemory(s.file, "discretisation.spacing", liquid + (outer - inner),
+  // inf - inf would be NaN: a tank beyond double range has infinitely many wall particles.
+  const double walls = std::isfinite(outer) ? outer - inner : outer;
+  requireParticleMemory(s.file, "discretisation.spacing", liquid + walls,
                         "the liquid blocks and the tank walls");
 }
 
