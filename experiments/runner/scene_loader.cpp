@@ -128,7 +128,8 @@ void readWake(JsonReader r, SceneConfig& s) {
     r.fail("emission_frequency",
            "is derived in the shedding mode (2 St |v0| / D); set wake.strouhal instead");
   if (shedding) {
-    w.strouhal = r.number("strouhal", w.strouhal, {0.0, 1.0, true, false});
+    // Absent: St(Re) at the nominal Re, resolved with D at build time (0 marks "derived").
+    w.strouhal = r.has("strouhal") ? r.number("strouhal", 0.2, {0.0, 1.0, true, false}) : 0.0;
     w.shed_core_ratio = r.number("shed_core_ratio", w.shed_core_ratio, {0.0, 1.0, true, false});
     w.shed_columns = r.boolean("shed_columns", w.shed_columns);
   } else {

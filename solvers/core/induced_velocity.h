@@ -12,7 +12,8 @@
 namespace wake {
 
 inline constexpr ParticleField<Vec3> kInducedVelocity{
-    {"induced_velocity", "m/s", "u' that the wake synthesis added in the last step (Eq. 9)",
-     kInCheckpoint}};
+    {"induced_velocity", "m/s",
+     "u' that the wake synthesis added in the last step (Eq. 9); velocity - u' is the SPH part",
+     kPerFrame | kInCheckpoint}};
 
 }  // namespace wake

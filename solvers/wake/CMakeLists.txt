@@ -7,6 +7,7 @@ add_library(wake_synthesis STATIC
   shed_circulation.cpp
   filament_emission.cpp
   alternating_shedding.cpp
+  strouhal_relation.cpp
   liquid_velocity_sampling.cpp
   solid_constraint.cpp
   induced_velocity_superposition.cpp

@@ -9,6 +9,7 @@
 
 #include "wake/filament_sampling.h"
 #include "wake/shed_circulation.h"
+#include "wake/strouhal_relation.h"
 #include "wake/wake_state.h"
 
 namespace wake {
@@ -30,12 +31,20 @@ double crossFlowWidth(const BoundaryParticles& boundary, std::uint16_t body,
   return hi > lo ? hi - lo : 0.0;
 }
 
-void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& boundary) {
+void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& boundary,
+                               double rest_density, double dynamic_viscosity) {
   if (w.emission != WakeParameters::Emission::kShedding) return;
   w.body_width = crossFlowWidth(boundary, 1, w.flow_velocity);
   if (!(w.body_width > 0.0))
     throw std::invalid_argument("wake.emission \"shedding\" needs an obstacle to shed from");
-  w.emission_frequency = 2.0 * w.strouhal * norm(w.flow_velocity) / w.body_width;
+  const double speed = norm(w.flow_velocity);
+  w.nominal_reynolds = rest_density * speed * w.body_width / dynamic_viscosity;
+  w.street = w.nominal_reynolds >= kSheddingOnsetReynolds;
+  // Below the onset the clock still ticks (the vortex particle baseline shares it) at the
+  // onset's St; no line is shed.
+  if (!(w.strouhal > 0.0))
+    w.strouhal = cylinderStrouhal(std::max(w.nominal_reynolds, kSheddingOnsetReynolds));
+  w.emission_frequency = 2.0 * w.strouhal * speed / w.body_width;
   if (w.region_margin < 0.0) w.region_margin = 1.5 * w.body_width;
   if (w.region_taper < 0.0) w.region_taper = w.body_width;
 }
@@ -92,6 +101,7 @@ std::vector<Vec3> shoulders(const BoundaryParticles& b, const BodySlots& body, c
 std::size_t emitShedFilaments(const SimulationState& state, const SeparationResult& separation,
                               int side, FilamentSet& out, NeighbourLists& scratch) {
   const WakeParameters& w = wakeState(state).parameters;
+  if (!w.street) return 0;
   const BoundaryParticles& b = state.boundary;
   const Vec3 e = w.flow_velocity / norm(w.flow_velocity);
   const Vec3 c = crossFlowDirection(w.flow_velocity);
@@ -104,11 +114,12 @@ std::size_t emitShedFilaments(const SimulationState& state, const SeparationResu
   }
   std::size_t added = 0;
   for (auto& [id, body] : bodies) {
-    // The separation point with the largest Re_i on this side (ties to the lower slot).
+    // The wetted particle with the largest Re_i on this side (ties to the lower slot): where
+    // the shear layer leaves the body. Any Re_i counts, not only those above Re0 (see street).
     std::uint32_t at = 0;
     double best = -1.0;
-    for (const std::uint32_t s : separation.points)
-      if (b.body[s] == id && side * (dot(c, b.position[s]) - body.mean_c) > 0.0 &&
+    for (const std::uint32_t s : body.slots)
+      if (separation.liquid_count[s] > 0 && side * (dot(c, b.position[s]) - body.mean_c) > 0.0 &&
           separation.reynolds[s] > best) {
         best = separation.reynolds[s];
         at = s;

@@ -24,11 +24,20 @@ struct WakeParameters {
   //    plus the induced velocity of all lines and their images (wake/alternating_shedding.h).
   enum class Emission { kSections, kShedding };
   Emission emission = Emission::kSections;
-  // St of the shedding mode; 0.2 is the circular cylinder's over 300 < Re < 2e5 (Roshko 1954).
-  double strouhal = 0.2;
+  // St of the shedding mode. 0: derived at build time from the nominal Reynolds number by the
+  // circular cylinder's St(Re) (wake/strouhal_relation.h); > 0: the scene's wake.strouhal.
+  double strouhal = 0.0;
   // D, m: the first obstacle's width across v0 (horizontal), measured on its boundary particles
   // at build time; 0 until then. Sets f_s and the shedding mode's derived lengths.
   double body_width = 0.0;
+  // rho0 |v0| D / mu with the scene's fluid.dynamic_viscosity: the Re of the flow the scene
+  // stands for (resolved at build time in the shedding mode; 0 until then).
+  double nominal_reynolds = 0.0;
+  // Shedding mode: whether events shed lines, true where nominal_reynolds reaches the onset of
+  // shedding (kSheddingOnsetReynolds): below it a cylinder's wake is steady, so nothing is
+  // synthesised. Eq. 4's Re0 does not gate the street: the street is what the scene's Re
+  // implies, not what the coarse liquid's local Re_i happens to reach.
+  bool street = true;
   // Shedding mode: core radius of a shed line, as a fraction of D, at least 2 core_radius (h by
   // default; wake/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A
   // street's vortices are of order D / 4 across a few diameters behind the body.

@@ -4,7 +4,7 @@ wake_add_gtest(wake_tests
   SOURCES filament_sampling_test.cpp polygon_ordering_test.cpp shed_circulation_test.cpp
           filament_emission_test.cpp induced_velocity_superposition_test.cpp
           filament_advection_test.cpp grid_evaluation_test.cpp solid_constraint_test.cpp
-          element_budget_test.cpp region_taper_test.cpp
+          element_budget_test.cpp region_taper_test.cpp strouhal_relation_test.cpp
   LIBS wake_synthesis)
 
 # The same on whole scenes (seconds each): a frozen filament in a tank, emission timing and

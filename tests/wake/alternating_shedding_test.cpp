@@ -18,6 +18,7 @@
 #include "runner/simulation.h"
 #include "variants/variant_registry.h"
 #include "vortex/biot_savart.h"
+#include "wake/strouhal_relation.h"
 #include "wake/wake_state.h"
 
 namespace wake {
@@ -70,6 +71,54 @@ TEST(AlternatingShedding, EmissionFrequencyIsRejectedWhereItIsDerived) {
   EXPECT_EQ(shedSide(7), 1);
 }
 
+// Without wake.strouhal the street's St is the cylinder's at the scene's nominal Re, rho0 U D / mu
+// (cylinder_static_quick: 1000 x 1.5 x 1 / 1 = 1500), recorded with the scene.
+TEST(AlternatingShedding, FrequencyFollowsTheNominalReynoldsNumber) {
+  for (const double mu : {1.0, 10.0, 25.0}) {
+    nlohmann::json doc = sheddingDocument();
+    doc["wake"].erase("strouhal");
+    doc["fluid"]["dynamic_viscosity"] = mu;
+    Simulation sim(parseScene(doc, "x.json"), "filament", makeDefaultRegistry(), 1);
+    const WakeParameters& w = wakeState(sim.state()).parameters;
+    const double re = 1000.0 * 1.5 * w.body_width / mu;
+    EXPECT_NEAR(w.nominal_reynolds, re, 1e-9 * re);
+    EXPECT_DOUBLE_EQ(w.strouhal, cylinderStrouhal(re));
+    EXPECT_DOUBLE_EQ(w.emission_frequency, 2.0 * w.strouhal * 1.5 / w.body_width);
+    EXPECT_TRUE(w.street);
+    const nlohmann::json& recorded = sim.scene().resolved["wake"];
+    EXPECT_DOUBLE_EQ(recorded["strouhal"].get<double>(), w.strouhal);
+    EXPECT_DOUBLE_EQ(recorded["nominal_reynolds"].get<double>(), w.nominal_reynolds);
+  }
+  // Re 150 and 1500 shed at different frequencies (Roshko: 0.182 and 0.210).
+  EXPECT_LT(cylinderStrouhal(150.0), cylinderStrouhal(1500.0) - 0.02);
+}
+
+// Below the onset of shedding (mu 40: nominal Re 37.5) no line is shed however the liquid's
+// local Re_i compares with Re0; above it, Re0 does not gate the street (Re0 1e9, nominal 1500).
+TEST(AlternatingShedding, StreetOnlyAboveTheOnsetAndNotGatedByReZero) {
+  const auto linesAfter = [](nlohmann::json doc) {
+    doc["wake"].erase("strouhal");
+    Simulation sim(parseScene(doc, "x.json"), "filament", makeDefaultRegistry(), 1);
+    std::size_t emitted = 0;
+    while (sim.state().time < 1.7) {
+      sim.step();
+      emitted += wakeState(sim.state()).diagnostics.elements_emitted;
+    }
+    return std::pair{emitted, wakeState(sim.state()).parameters.street};
+  };
+  nlohmann::json steady = sheddingDocument();
+  steady["fluid"]["dynamic_viscosity"] = 40.0;
+  steady["wake"]["critical_reynolds"] = 0.0;  // every wetted particle "separates"
+  const auto [none, street_off] = linesAfter(steady);
+  EXPECT_FALSE(street_off);
+  EXPECT_EQ(none, 0u);
+  nlohmann::json shedding = sheddingDocument();
+  shedding["wake"]["critical_reynolds"] = 1e9;  // no particle reaches Eq. 4's threshold
+  const auto [some, street_on] = linesAfter(shedding);
+  EXPECT_TRUE(street_on);
+  EXPECT_EQ(some, 1u);  // f = 2 x 0.210 x 1.5 / 1 = 0.63 Hz: one event, at t = 1.59 s
+}
+
 // One call of emitShedFilaments per side on a developed flow, against a search of the
 // separation result written here.
 TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
@@ -85,10 +134,11 @@ TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
   for (const int side : {1, -1}) {
     double best = -1.0;
     std::uint32_t at = 0;
-    for (const std::uint32_t p : separation.points)
-      if (side * (s.boundary.position[p].y - kCentreY) > 0.0 && separation.reynolds[p] > best)
+    for (std::uint32_t p = 0; p < s.boundary.size(); ++p)
+      if (s.boundary.body[p] == 1 && separation.liquid_count[p] > 0 &&
+          side * (s.boundary.position[p].y - kCentreY) > 0.0 && separation.reynolds[p] > best)
         best = separation.reynolds[p], at = p;
-    ASSERT_GT(best, 0.0) << "no separation point on side " << side;
+    ASSERT_GT(best, 0.0) << "no wetted particle on side " << side;
     FilamentSet out;
     ASSERT_EQ(emitShedFilaments(s, separation, side, out, scratch), 1u);
     const Filament& f = out.filament(0);

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The resolved reference for the quick static cylinder: plain WCSPH on
+# experiments/scenes/cylinder_static_reference.json (D/8, low damping) and its variants below,
+# one attempt after the other, into results/reference/ (generated data, not committed). Each
+# attempt's scene goes to <attempt>.json, its wall time and peak memory to <attempt>.time, its
+# near-wake report (analysis.near_wake) to <attempt>.txt and .csv.
+#   bash scripts/run_reference.sh [ATTEMPT...]     (default: every attempt below)
+# WAKE_THREADS (default 1), WAKE_REFERENCE_TIME (default 40 s), WAKE_RUN (the runner). Cost: docs/validation.md.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$(realpath -ms "${WAKE_BUILD_DIR:-$root/build}")
+out=$(realpath -ms "${WAKE_REFERENCE_DIR:-$root/results/reference}")
+wake_run=${WAKE_RUN:-$build/experiments/runner/wake-run}
+threads=${WAKE_THREADS:-1}
+end_time=${WAKE_REFERENCE_TIME:-40}
+mkdir -p "$out"
+cd "$root"
+
+# Each attempt is the reference scene with a few keys changed (Python dict updates).
+declare -A attempts=(
+  # As shipped: no wall friction, 1.5 D deep.
+  [d8_free_slip]=""
+  # The floor, walls and cylinder rub (boundary alpha as the liquid's) and the liquid is 3 D
+  # deep: a deeper layer weakens the floor's hold on the street.
+  [d8_deep]="s['fluid']['boundary_viscosity_alpha'] = 0.005; s['tank']['max'][2] = 4.5;
+s['liquid_blocks'][0]['max'][2] = 3.0; s['channel']['depth'] = 3.0;
+s['obstacles'][0]['height'] = 4.5"
+)
+selected=("$@")
+[[ ${#selected[@]} -eq 0 ]] && selected=(d8_free_slip d8_deep)
+for name in "${selected[@]}"; do
+  [[ -v "attempts[$name]" ]] || { echo "run_reference: unknown attempt $name" >&2; exit 2; }
+  [[ -f "$out/$name.time" ]] && { echo "run_reference: $name done, skipped"; continue; }
+  /usr/bin/python3 - "$root/experiments/scenes/cylinder_static_reference.json" \
+    "$out/$name.json" "$name" <<PY
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["name"] = "cylinder_static_reference_" + sys.argv[3]
+${attempts[$name]}
+json.dump(s, open(sys.argv[2], "w"), indent=1)
+PY
+  /usr/bin/time -f "%e s wall, %M KB peak" -o "$out/$name.time.part" \
+    "$wake_run" "$out/$name.json" --variant wcsph \
+    --time "$end_time" --threads "$threads" --out "$out/$name.h5" --quiet
+  mv "$out/$name.time.part" "$out/$name.time"
+  /usr/bin/python3 -m analysis.near_wake "$out/$name.h5" --csv "$out/$name.csv" >"$out/$name.txt"
+done
