@@ -14,7 +14,8 @@ threads=${WAKE_THREADS:-2}
 sim_time=${WAKE_DEFAULT_TIME:-2}
 cylinder_time=${WAKE_CYLINDER_TIME:-16}
 bash "$root/scripts/setup.sh"
-WAKE_BUILD_DIR="$build" bash "$root/scripts/build.sh"
+# The main job runs wake-run only: the tests, benchmarks and the Python module are not built.
+WAKE_BUILD_DIR="$build" WAKE_BUILD_TARGETS=wake-run bash "$root/scripts/build.sh"
 cd "$root"
 export WAKE_BUILD_DIR="$build"
 py=/usr/bin/python3
