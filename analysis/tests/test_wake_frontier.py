@@ -1,0 +1,48 @@
+"""The speed-accuracy frontier against a resolved reference (analysis/wake_frontier.py): errors
+of runs whose probe records are known in closed form (v'_rms of a sine is its amplitude over
+sqrt 2, so a run at twice the reference's amplitude is 100 % off, and its liquid part, without
+the overlay, is as far as the overlay's share says), cost from the step table, and the Pareto
+flags on hand-made points."""
+from __future__ import annotations
+
+import json
+import math
+
+import h5py
+import numpy as np
+import pytest
+
+from analysis import wake_frontier
+from analysis.tests.test_street_detector import F, U, wake
+
+
+def test_errors_of_closed_form_runs():
+    ref = wake_frontier.metrics(wake(0.2 * U, F, 0.0))
+    twice = wake_frontier.metrics(wake(0.4 * U, F, 0.0))
+    e = wake_frontier.errors(twice, ref)
+    assert e["v_total"] == pytest.approx(1.0, rel=0.02)
+    assert e["v_liquid"] == pytest.approx(1.0, rel=0.02)
+    # The street as overlay only: the total matches the reference, the liquid part is still.
+    overlay = wake_frontier.metrics(wake(0.2 * U, F, 0.0, as_overlay=True))
+    e = wake_frontier.errors(overlay, ref)
+    assert e["v_total"] == pytest.approx(0.0, abs=0.02)
+    assert e["v_liquid"] == pytest.approx(1.0, abs=0.02)
+    assert wake_frontier.errors(ref, ref)["v_total"] == 0.0
+
+
+def test_cost_is_core_seconds_per_simulated_second(tmp_path):
+    path = tmp_path / "r.h5"
+    with h5py.File(path, "w") as f:
+        f.attrs.update({"variant": "wcsph", "scene_name": "s", "threads": 2})
+        f.create_group("parameters").attrs["scene_json"] = json.dumps({"name": "s"})
+        f.create_group("frames")
+        s = f.create_group("steps")
+        s["step"] = np.arange(1.0, 101.0)
+        s["time"] = 0.01 * np.arange(1.0, 101.0)  # 1 simulated second
+        s["total_ms"] = np.full(100, 30.0)  # 3 s of wall time
+    assert wake_frontier.cost(path) == pytest.approx(6.0)
+
+
+def test_frontier_flags():
+    points = [(1.0, 0.5), (2.0, 0.3), (3.0, 0.4), (0.5, 0.9), (2.0, 0.3), (math.nan, 0.1)]
+    assert wake_frontier.frontier(points) == [True, True, False, True, True, False]
