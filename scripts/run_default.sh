@@ -49,7 +49,10 @@ done
 for h5 in "${runs[@]}"; do
   $py -m analysis.plot_frame "$h5" --frame -1 --png "${h5%.h5}_last_frame.png"
 done
-echo "run_default: results in $out: table1.md/.csv/.tex (bunny, beside the paper), timings.md/.csv/.tex"
+# One page of all the above, with the code version, the scenes and the command behind each part.
+$py -m paper_figures.report "$out"
+echo "run_default: results in $out: report.html and report.md (everything below on one page),"
+echo "  table1.md/.csv/.tex (bunny, beside the paper), timings.md/.csv/.tex"
 echo "  (every run), fig4_static_cylinder.png, fig5_bunny.png, fig6_moving_cylinder.png,"
 echo "  fig7_quick.png, wake_summary_<scene>.md/.csv/.tex/.png (wake metrics in Cv per variant),"
 echo "  step_times.png, *_last_frame.png, *.h5 + *.xmf"

@@ -13,6 +13,7 @@ packages=(
   libcgal-demo
   clang libclang-rt-14-dev libomp-dev
   clang-format flake8
+  chromium
 )
 
 missing=()
