@@ -256,7 +256,7 @@ def md_table(head: list, rows: list) -> str:
 
 CSS = """body{font-family:sans-serif;max-width:1150px;margin:1em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:.5em 0 1em;font-size:13px}
-th,td{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}
+th,td{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top;overflow-wrap:anywhere}
 th{background:#eee}
 pre{background:#f4f4f4;padding:.5em;white-space:pre-wrap;word-break:break-all;font-size:12px}
 img{max-width:100%;border:1px solid #ddd}
@@ -265,9 +265,90 @@ figure{margin:.5em 0 1.5em}
 details{margin:.3em 0}"""
 
 
-def _missing_text(name: str, command: str) -> str:
-    return f"Not in the results folder: {name} (written by the command above)." if command else \
-        f"Not in the results folder: {name}."
+def _missing_text(name: str) -> str:
+    return f"Not in the results folder: {name} (written by the command above)."
+
+
+def _header(results: Path, runs: list[Run], secs: list[Section]) -> tuple[list, list]:
+    """Title, code versions, the report's own command and the contents, as (HTML, Markdown) lines."""
+    versions = code_versions(runs)
+    version_text = ", ".join(versions) if versions else "not recorded (no readable run in the folder)"
+    if len(versions) > 1:
+        version_text += " (the runs were made by more than one code version: see the runs table)"
+    analysis = analysis_version()
+    made_by = f"{PY} -m paper_figures.report {results}"
+    intro = ("What the main job (scripts/run_default.sh) wrote into this folder. Every command is run "
+             "from the repository root; each section names the command that wrote its tables and "
+             "figures, and the runs table at the end gives the wake-run command behind every run.")
+    title = f"Wake harness report: {results.name}"
+    h = [f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         f"<title>{html.escape(title)}</title>\n<style>{CSS}</style>\n</head>\n<body>",
+         f"<h1>{html.escape(title)}</h1>", f"<p>{html.escape(intro)}</p>",
+         "<ul>"
+         f"<li>Results folder: <code>{html.escape(str(results))}</code></li>"
+         f"<li>Code version of the runs (HDF5 attribute <code>code_version</code>): {html.escape(version_text)}</li>"
+         f"<li>Analysis code the report was made from: {html.escape(analysis)}</li>"
+         f"<li>This report: <code>{html.escape(made_by)}</code></li></ul>"]
+    m = [f"# {title}", "", intro, "",
+         f"- Results folder: `{results}`",
+         f"- Code version of the runs (HDF5 attribute `code_version`): {version_text}",
+         f"- Analysis code the report was made from: {analysis}",
+         f"- This report: `{made_by}`", ""]
+    toc = [(s.anchor, s.title) for s in secs] + [("runs", "Runs and scenes")]
+    h.append("<h2>Contents</h2><ol>" + "".join(f"<li><a href=\"#{a}\">{html.escape(t)}</a></li>" for a, t in toc)
+             + "</ol>")
+    m += ["## Contents", ""] + [f"{i + 1}. [{t}](#{a})" for i, (a, t) in enumerate(toc)] + [""]
+    return h, m
+
+
+def _section(results: Path, s: Section) -> tuple[list, list]:
+    """One section: its text, its command, its tables and its figures (or what is missing)."""
+    h = [f"<h2 id=\"{s.anchor}\">{html.escape(s.title)}</h2>", f"<p>{_inline(s.text)}</p>",
+         f"<p>Written by:</p><pre>{html.escape(s.command)}</pre>"]
+    m = [f"<a id=\"{s.anchor}\"></a>", "", f"## {s.title}", "", s.text, "", "Written by:", "", "```",
+         s.command, "```", ""]
+    for caption, name in s.tables:
+        p = results / name
+        h.append(f"<h3>{html.escape(caption)}</h3>")
+        m += [f"### {caption}", ""]
+        if p.is_file():
+            text = p.read_text()
+            h += [f"<p>From <code>{html.escape(name)}</code>:</p>", markdown_to_html(text)]
+            m += [f"From `{name}`:", "", text.rstrip(), ""]
+        else:
+            h.append(f"<p class=\"missing\">{html.escape(_missing_text(name))}</p>")
+            m += [_missing_text(name), ""]
+    for caption, name in s.images:
+        p = results / name
+        if p.is_file():
+            data = base64.b64encode(p.read_bytes()).decode("ascii")
+            h.append(f"<figure><img src=\"data:image/png;base64,{data}\" alt=\"{html.escape(caption)}\">"
+                     f"<figcaption>{html.escape(caption)} (<code>{html.escape(name)}</code>)</figcaption></figure>")
+            m += [f"![{caption}]({name})", "", f"*{caption}* (`{name}`)", ""]
+        else:
+            h.append(f"<p class=\"missing\">{html.escape(caption)}: {html.escape(_missing_text(name))}</p>")
+            m += [f"{caption}: {_missing_text(name)}", ""]
+    return h, m
+
+
+def _runs_section(runs: list[Run]) -> tuple[list, list]:
+    """Every run with its code version and command line; every scene with its resolved values."""
+    h = ["<h2 id=\"runs\">Runs and scenes</h2>"]
+    m = ["<a id=\"runs\"></a>", "", "## Runs and scenes", ""]
+    if not runs:
+        return h + ["<p class=\"missing\">No HDF5 run in the results folder.</p>"], \
+            m + ["No HDF5 run in the results folder.", ""]
+    head, rows = runs_table(runs)
+    s_head, s_rows, resolved = scenes_table(runs)
+    h += ["<h3>Runs</h3>", html_table(head, rows), "<h3>Scenes</h3>", html_table(s_head, s_rows)]
+    m += ["### Runs", "", md_table(head, rows), "", "### Scenes", "", md_table(s_head, s_rows), ""]
+    for scene, (file, text) in resolved.items():
+        h.append(f"<details><summary>Resolved scene <code>{html.escape(scene)}</code> (every value used, "
+                 f"defaults included; from <code>{html.escape(file)}</code>)</summary>"
+                 f"<pre>{html.escape(text)}</pre></details>")
+        m += [f"<details><summary>Resolved scene {scene} (every value used, defaults included; from {file})"
+              "</summary>", "", "```json", text, "```", "", "</details>", ""]
+    return h, m
 
 
 def render(results: Path) -> tuple[str, str]:
@@ -275,78 +356,10 @@ def render(results: Path) -> tuple[str, str]:
     results = Path(results)
     runs = read_runs(results)
     secs = sections(results, runs)
-    versions = code_versions(runs)
-    version_text = ", ".join(versions) if versions else "not recorded (no readable run in the folder)"
-    if len(versions) > 1:
-        version_text += " (the runs were made by more than one code version: see the runs table)"
-    made_by = f"{PY} -m paper_figures.report {results}"
-    intro = ("What the main job (scripts/run_default.sh) wrote into this folder. Every command is run "
-             "from the repository root; each section names the command that wrote its tables and "
-             "figures, and the runs table gives the wake-run command behind every run.")
-    h = [f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-         f"<title>Wake harness report: {html.escape(results.name)}</title>\n<style>{CSS}</style>\n</head>\n<body>",
-         f"<h1>Wake harness report: {html.escape(results.name)}</h1>",
-         f"<p>{html.escape(intro)}</p>",
-         "<ul>"
-         f"<li>Results folder: <code>{html.escape(str(results))}</code></li>"
-         f"<li>Code version of the runs (HDF5 attribute <code>code_version</code>): {html.escape(version_text)}</li>"
-         f"<li>Analysis code the report was made from: {html.escape(analysis_version())}</li>"
-         f"<li>This report: <code>{html.escape(made_by)}</code></li></ul>"]
-    m = [f"# Wake harness report: {results.name}", "", intro, "",
-         f"- Results folder: `{results}`",
-         f"- Code version of the runs (HDF5 attribute `code_version`): {version_text}",
-         f"- Analysis code the report was made from: {analysis_version()}",
-         f"- This report: `{made_by}`", ""]
-    toc = [("runs", "Runs and scenes")] + [(s.anchor, s.title) for s in secs]
-    h.append("<h2>Contents</h2><ol>" + "".join(f"<li><a href=\"#{a}\">{html.escape(t)}</a></li>" for a, t in toc)
-             + "</ol>")
-    m += ["## Contents", ""] + [f"{i + 1}. [{t}](#{a})" for i, (a, t) in enumerate(toc)] + [""]
-
-    # Runs and scenes.
-    head, rows = runs_table(runs)
-    s_head, s_rows, resolved = scenes_table(runs)
-    h.append("<h2 id=\"runs\">Runs and scenes</h2>")
-    m += ["<a id=\"runs\"></a>", "", "## Runs and scenes", ""]
-    if runs:
-        h += ["<h3>Runs</h3>", html_table(head, rows), "<h3>Scenes</h3>", html_table(s_head, s_rows)]
-        m += ["### Runs", "", md_table(head, rows), "", "### Scenes", "", md_table(s_head, s_rows), ""]
-        for scene, (file, text) in resolved.items():
-            h.append(f"<details><summary>Resolved scene <code>{html.escape(scene)}</code> (every value used, "
-                     f"defaults included; from <code>{html.escape(file)}</code>)</summary>"
-                     f"<pre>{html.escape(text)}</pre></details>")
-            m += [f"<details><summary>Resolved scene {scene} (every value used, defaults included; from {file})"
-                  "</summary>", "", "```json", text, "```", "", "</details>", ""]
-    else:
-        h.append("<p class=\"missing\">No HDF5 run in the results folder.</p>")
-        m += ["No HDF5 run in the results folder.", ""]
-
-    for s in secs:
-        h += [f"<h2 id=\"{s.anchor}\">{html.escape(s.title)}</h2>", f"<p>{_inline(s.text)}</p>",
-              f"<p>Written by:</p><pre>{html.escape(s.command)}</pre>"]
-        m += [f"<a id=\"{s.anchor}\"></a>", "", f"## {s.title}", "", s.text, "", "Written by:", "", "```",
-              s.command, "```", ""]
-        for caption, name in s.tables:
-            p = results / name
-            h.append(f"<h3>{html.escape(caption)}</h3>")
-            m += [f"### {caption}", ""]
-            if p.is_file():
-                text = p.read_text()
-                h += [f"<p>From <code>{html.escape(name)}</code>:</p>", markdown_to_html(text)]
-                m += [f"From `{name}`:", "", text.rstrip(), ""]
-            else:
-                h.append(f"<p class=\"missing\">{html.escape(_missing_text(name, s.command))}</p>")
-                m += [_missing_text(name, s.command), ""]
-        for caption, name in s.images:
-            p = results / name
-            if p.is_file():
-                data = base64.b64encode(p.read_bytes()).decode("ascii")
-                h.append(f"<figure><img src=\"data:image/png;base64,{data}\" alt=\"{html.escape(caption)}\">"
-                         f"<figcaption>{html.escape(caption)} (<code>{html.escape(name)}</code>)</figcaption></figure>")
-                m += [f"![{caption}]({name})", "", f"*{caption}* (`{name}`)", ""]
-            else:
-                h.append(f"<p class=\"missing\">{html.escape(caption)}: "
-                         f"{html.escape(_missing_text(name, s.command))}</p>")
-                m += [f"{caption}: {_missing_text(name, s.command)}", ""]
+    h, m = _header(results, runs, secs)
+    for part in [_section(results, s) for s in secs] + [_runs_section(runs)]:
+        h += part[0]
+        m += part[1]
     h.append("</body>\n</html>\n")
     return "\n".join(h), "\n".join(m) + "\n"
 
