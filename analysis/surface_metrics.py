@@ -56,36 +56,31 @@ def surface_curvature(x, volume, h, threshold=None, max_curvature=None, kernel="
     x (N, 3) m, volume (N,) m^3, h the support radius; threshold l0 and max_curvature as the
     scene's surface_tension section: None or 0 (what a run records for "default") give 0.5/h and
     4/h, as SurfaceTensionParameters::thresholdFor / maxCurvatureFor; kernel the run's
-    (analysis/sph_kernels.py); pairs the unordered neighbour pairs (wake_metrics.neighbour_pairs)
-    if already at hand.
+    (analysis/sph_kernels.py); pairs the neighbour pairs (wake_metrics.neighbour_pairs, with this
+    h and kernel) if already at hand.
     """
     x = np.asarray(x, float)
     n = len(x)
     volume = np.broadcast_to(np.asarray(volume, float), (n,))
     l0 = threshold if threshold else 0.5 / h
     kmax = max_curvature if max_curvature else 4.0 / h
-    i, j = neighbour_pairs(x, h) if pairs is None else pairs
-    # Component by component on contiguous (P,) arrays: strided (P, 3) columns cost more than the sums.
-    xt = np.ascontiguousarray(x.T)
-    xij = [xt[a][i] - xt[a][j] for a in range(3)]
-    r2 = xij[0] ** 2 + xij[1] ** 2 + xij[2] ** 2
-    f = sph_kernels.grad_factor(np.sqrt(r2), h, kernel)  # grad_i W_ij = x_ij f
-    fj, fi = f * volume[j], f * volume[i]
+    pairs = neighbour_pairs(x, h, kernel) if pairs is None else pairs
+    i, j = pairs.i, pairs.j
+    fj, fi = pairs.f * volume[j], pairs.f * volume[i]
     # Each pair once: grad c_i gains V_j grad_i W_ij, grad c_j gains V_i grad_j W_ji = -V_i grad_i W_ij.
-    grad = np.stack([np.bincount(i, weights=fj * c, minlength=n) - np.bincount(j, weights=fi * c, minlength=n)
-                     for c in xij], axis=1)
+    grad = np.stack([pairs.sum_ends(c, fi, fj, sign_j=-1.0) for c in pairs.xij], axis=1)
     g = np.linalg.norm(grad, axis=1)
     on = g > l0
     normal = np.where(on[:, None], grad / np.where(on, g, 1.0)[:, None], 0.0)
     keep = np.nonzero(on[i] & on[j])[0]  # only surface particles need kappa; only B neighbours enter
-    i, j, fi, fj, r2 = i[keep], j[keep], fi[keep], fj[keep], r2[keep]
-    xij = [c[keep] for c in xij]
+    i, j, fi, fj, r2 = i[keep], j[keep], fi[keep], fj[keep], pairs.r2[keep]
+    xij = [c[keep] for c in pairs.xij]
     nt = np.ascontiguousarray(normal.T)
     # With gradW = x_ij f: (n_i - n_j).gradW is the same seen from i and from j (x_ji = -x_ij,
     # n_j - n_i = -(n_i - n_j)); the tangential term (x_ij - (x_ij.n) n).gradW =
     # f (|x_ij|^2 - (x_ij.n)^2) takes each end's own normal.
-    ni = sum(xij[a] * nt[a][i] for a in range(3))
-    nj = sum(xij[a] * nt[a][j] for a in range(3))
+    ni = xij[0] * nt[0][i] + xij[1] * nt[1][i] + xij[2] * nt[2][i]
+    nj = xij[0] * nt[0][j] + xij[1] * nt[1][j] + xij[2] * nt[2][j]
     num = ni - nj
     num = np.bincount(i, weights=num * fj, minlength=n) + np.bincount(j, weights=num * fi, minlength=n)
     den = (np.bincount(i, weights=(r2 - ni**2) * fj, minlength=n)

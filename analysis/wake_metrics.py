@@ -17,42 +17,37 @@ import csv
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial import cKDTree
-
 from analysis import sph_kernels
+from analysis.sph_pairs import NeighbourPairs
 from analysis.wake_results import read_run
 
 
-def neighbour_pairs(x, h):
-    """Unordered pairs (i, j), i < j, with |x_i - x_j| <= h, as two index arrays."""
-    pairs = cKDTree(x).query_pairs(h, output_type="ndarray")
-    return pairs[:, 0].astype(np.intp), pairs[:, 1].astype(np.intp)
+def neighbour_pairs(x, h, kernel="cubic_spline") -> NeighbourPairs:
+    """The neighbour pairs of x within h with their kernel gradients (analysis/sph_pairs.py)."""
+    return NeighbourPairs(x, h, kernel)
 
 
 def velocity_gradient(x, v, volume, h, kernel="cubic_spline", pairs=None):
     """Corrected SPH velocity gradient G_i[a, b] = d v_a / d x_b, shape (N, 3, 3), with the run's
-    kernel (analysis/sph_kernels.py); pairs: neighbour_pairs(x, h) if already at hand."""
-    n = len(x)
-    i, j = neighbour_pairs(x, h) if pairs is None else pairs
-    # Component by component on contiguous (P,) arrays: strided (P, 3) columns cost more than the sums.
-    xt, vt = np.ascontiguousarray(np.asarray(x, float).T), np.ascontiguousarray(np.asarray(v, float).T)
-    xij = [xt[a][i] - xt[a][j] for a in range(3)]
-    f = sph_kernels.grad_factor(np.sqrt(xij[0] ** 2 + xij[1] ** 2 + xij[2] ** 2), h, kernel)  # grad_i W_ij = x_ij f
+    kernel (analysis/sph_kernels.py); pairs: neighbour_pairs(x, h, kernel) if already at hand."""
+    pairs = neighbour_pairs(x, h, kernel) if pairs is None else pairs
+    n, i, j, xij = pairs.n, pairs.i, pairs.j, pairs.xij
+    volume = np.asarray(volume, float)
     # Each pair once: grad_j W_ji = -grad_i W_ij and v_i - v_j = -(v_j - v_i), so particle j gets
-    # V_i times the term particle i gets V_j times; the sums by bincount (np.add.at is far slower).
-    fj, fi = f * volume[j], f * volume[i]
-    gj = [c * fj for c in xij]  # V_j grad_i W_ij
-    gi = [c * fi for c in xij]
-    dv = [vt[a][j] - vt[a][i] for a in range(3)]
+    # V_i times the term particle i gets V_j times.
+    fj, fi = pairs.f * volume[j], pairs.f * volume[i]
+    vj, vi = pairs.gather(v, "j"), pairs.gather(v, "i")
+    dv = [vj[a] - vi[a] for a in range(3)]
     g = np.empty((n, 3, 3))
     m = np.empty((n, 3, 3))
+    term = np.empty(len(i))
     for a in range(3):
         for b in range(3):
-            g[:, a, b] = (np.bincount(i, weights=dv[a] * gj[b], minlength=n)
-                          + np.bincount(j, weights=dv[a] * gi[b], minlength=n))
+            np.multiply(dv[a], xij[b], out=term)  # (v_j - v_i)_a (x_ij)_b, times f V by sum_ends
+            g[:, a, b] = pairs.sum_ends(term, fi, fj)
             if b >= a:  # (x_j - x_i) (x) x_ij f is symmetric
-                m[:, a, b] = -(np.bincount(i, weights=xij[a] * gj[b], minlength=n)
-                               + np.bincount(j, weights=xij[a] * gi[b], minlength=n))
+                np.multiply(xij[a], xij[b], out=term)
+                m[:, a, b] = -pairs.sum_ends(term, fi, fj)
             else:
                 m[:, a, b] = m[:, b, a]
     # Correction: G L^-1 with L = sum V (x_j - x_i) (x) gradW, the identity on a full neighbourhood.

@@ -7,14 +7,20 @@ inside that frame's wake formation region Cv (the runner writes it for every var
   Cv's cross-section at the liquid's mid-depth, along v0), over r <= half Cv's width;
 - wake elements alive (filaments or vortex particles, from the step table);
 - free-surface particles in Cv and their mean and 95th-percentile |kappa| (analysis/surface_metrics.py);
-- and, in OUT_near_wake.md/.csv/.tex/.png, the near-wake probes of analysis/near_wake.py: Reynolds
-  and Strouhal numbers beside the experimental band, v'_rms/U and u'_rms/U on the centreline,
-  the mean velocity deficit and the free surface's elevation rms and peak frequency;
-- and, in OUT_ranking.md/.csv/.tex, every variant ranked on its near-wake v'_rms against the
-  experimental values, its surface detail and its cost per step (analysis/wake_ranking.py).
+- and, in OUT_near_wake.md/.csv/.tex/.png and OUT_near_wake_mean_flow*, the near-wake statistics
+  of analysis/near_wake.py (written by analysis/near_wake_report.py) for the total velocity, the
+  synthesis' overlay u' and the liquid's v - u': Reynolds and Strouhal numbers beside the
+  experimental band, v'_rms/U and u'_rms/U on the centreline and the mean velocity deficit with
+  their batch-means intervals, the centreline mean u/U, recirculation length and minimum u/U, and
+  the free surface's elevation rms and peak frequency;
+- and, in OUT_ranking.md/.csv/.tex, every variant ranked on its near-wake v'_rms (total velocity)
+  against the experimental values, its surface detail and its cost per step
+  (analysis/wake_ranking.py).
 
 The table averages the frames of the second half of each run (the first half is the wake
-forming); the figure shows every frame.
+forming); the figure shows every frame. Each run's frames are read once, for the metrics of the
+sampled frames and the near-wake probes together; the runs are analysed on up to two processes
+(--jobs), with a progress line on stderr (which run is at which frame) when it is a terminal.
 
     /usr/bin/python3 -m analysis.wake_summary RESULTS_DIR --scene cylinder_static_quick \\
         --out RESULTS_DIR/wake_summary_cylinder_static_quick
@@ -102,7 +108,7 @@ class _SeriesMetrics:
         x = x[near]
         v = np.asarray(fr["velocities"], float)[near]
         volume = frame_volumes(fr, self.params)[near]
-        pairs = neighbour_pairs(x, self.h)
+        pairs = neighbour_pairs(x, self.h, self.kernel)
         omega = vorticity(x, v, volume, self.h, self.kernel, pairs)
         row = {"time": float(fr["time"])}
         row.update(box_metrics(x, volume, omega, (lo, hi), centre, self.axis, (0.0, width)))

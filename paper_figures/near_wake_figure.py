@@ -5,8 +5,9 @@ variant, the body's frame, x/D from -1 to 8 behind the body's centre and |y/D| <
   particle of each column two spacings wide, less the median over the box: the still level), the
   body's outline grey;
 - bottom row: a horizontal slice at mid-depth (the liquid within one spacing of it) coloured by
-  the vertical vorticity omega_z (the corrected SPH vorticity of analysis/wake_metrics.py), with
-  the wake elements seen from above (filament segments red, vortex particles x).
+  the vertical vorticity omega_z of the total velocity v (the corrected SPH vorticity of
+  analysis/wake_metrics.py), with the wake elements seen from above (filament segments red,
+  vortex particles x).
 A Karman street shows as alternating signs of omega_z downstream and a matching pattern of humps
 and dips in the surface; plain WCSPH at this resolution shows two attached shear layers.
 
@@ -143,9 +144,9 @@ def near_wake_figure(runs: dict, out: Path, title: str, frame: int = -1):
     fig.colorbar(cm.ScalarMappable(norm=enorm, cmap="RdBu_r"), cax=fig.add_subplot(grid[0, -1]),
                  label="surface elevation (m)")
     fig.colorbar(cm.ScalarMappable(norm=onorm, cmap="RdBu_r"), cax=fig.add_subplot(grid[1, -1]),
-                 label="omega_z at mid-depth (1/s)")
+                 label="omega_z of v at mid-depth (1/s)")
     fig.suptitle(f"{title}: near wake, body frame\ntop: free surface elevation from above; "
-                 "bottom: vertical vorticity at mid-depth, wake elements red", fontsize=10)
+                 "bottom: vertical vorticity of the total velocity v at mid-depth, wake elements red", fontsize=10)
     save_figure(fig, out)
 
 

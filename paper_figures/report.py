@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 # The main job's scenes, in its order; runs of other scenes in the folder follow them.
 DEFAULT_SCENES = ("cylinder_static_quick", "bunny_quick", "cylinder_moving_quick")
@@ -55,6 +56,8 @@ class Run:
     liquid: str = ""
     boundary: str = ""
     scene_json: str = ""
+    steps: str = ""
+    seconds: str = ""  # wall-clock s of the run's steps and output, from its step table
     error: str = ""
 
 
@@ -72,9 +75,22 @@ def read_run(path: Path) -> Run:
             run.liquid, run.boundary = get("initial_liquid_count"), get("boundary_count")
             if "parameters" in f and "scene_json" in f["parameters"].attrs:
                 run.scene_json = _text(f["parameters"].attrs["scene_json"])
+            run.steps, run.seconds = _step_time(f)
     except (OSError, KeyError) as e:
         run.error = str(e).splitlines()[0] if str(e) else type(e).__name__
     return run
+
+
+def _step_time(f) -> tuple[str, str]:
+    """(steps, seconds): the number of step rows and the sum of their total_ms and output_ms over
+    1000 (the wall-clock time of stepping and writing, without the build of the scene)."""
+    steps = f.get("steps")
+    if steps is None or "total_ms" not in steps:
+        return "", ""
+    ms = float(np.sum(steps["total_ms"][()]))
+    if "output_ms" in steps:
+        ms += float(np.sum(steps["output_ms"][()]))
+    return str(len(steps["total_ms"])), f"{ms / 1000.0:.1f}"
 
 
 def _text(v) -> str:
@@ -167,9 +183,10 @@ def analysis_version() -> str:
 
 
 def runs_table(runs: list[Run]) -> tuple[list, list]:
-    head = ["run", "scene", "variant", "status", "threads", "code_version", "command line"]
-    rows = [[r.file, r.scene, r.variant, r.status or r.error, r.threads, r.code_version, r.command_line]
-            for r in runs]
+    head = ["run", "scene", "variant", "status", "threads", "steps", "step time, s", "code_version",
+            "command line"]
+    rows = [[r.file, r.scene, r.variant, r.status or r.error, r.threads, r.steps, r.seconds, r.code_version,
+             r.command_line] for r in runs]
     return head, rows
 
 
@@ -340,8 +357,12 @@ def _runs_section(runs: list[Run]) -> tuple[list, list]:
             m + ["No HDF5 run in the results folder.", ""]
     head, rows = runs_table(runs)
     s_head, s_rows, resolved = scenes_table(runs)
-    h += ["<h3>Runs</h3>", html_table(head, rows), "<h3>Scenes</h3>", html_table(s_head, s_rows)]
-    m += ["### Runs", "", md_table(head, rows), "", "### Scenes", "", md_table(s_head, s_rows), ""]
+    total = sum(float(r.seconds) for r in runs if r.seconds)
+    note = (f"Step time: the sum of a run's wall-clock step and output times (its step table's total_ms and "
+            f"output_ms), without building the scene; {total:.0f} s over the {len(runs)} runs.")
+    h += ["<h3>Runs</h3>", f"<p>{html.escape(note)}</p>", html_table(head, rows), "<h3>Scenes</h3>",
+          html_table(s_head, s_rows)]
+    m += ["### Runs", "", note, "", md_table(head, rows), "", "### Scenes", "", md_table(s_head, s_rows), ""]
     for scene, (file, text) in resolved.items():
         h.append(f"<details><summary>Resolved scene <code>{html.escape(scene)}</code> (every value used, "
                  f"defaults included; from <code>{html.escape(file)}</code>)</summary>"

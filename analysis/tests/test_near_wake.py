@@ -19,9 +19,12 @@ CENTRE = (2.5, 2.0)
 SPACING, DEPTH = 0.25, 1.5
 
 
-def write_wake(path, seconds=20.0, dt=0.1, moving=False):
+def write_wake(path, seconds=20.0, dt=0.1, moving=False, overlay=None, u_over_u=None):
     """A channel run in wake-run's layout (only what near_wake reads). moving: the body is towed
-    at -U through resting liquid instead, so the relative flow is the same."""
+    at -U through resting liquid instead, so the relative flow is the same. overlay(behind, t),
+    if given, is u' (N, 3) at the particles (behind: x - the body's centre x, in the body's
+    frame), written as `induced_velocity` and added to the liquid's velocity as the wake variants
+    do; u_over_u(behind / D), if given, replaces the liquid's u/U (everywhere, in the body's frame)."""
     f_shed = ST * U / D
     a = 2 * np.pi * np.arange(32) / 32
     ring = np.column_stack([CENTRE[0] + 0.5 * D * np.cos(a), CENTRE[1] + 0.5 * D * np.sin(a)])
@@ -60,12 +63,19 @@ def write_wake(path, seconds=20.0, dt=0.1, moving=False):
             v = np.zeros_like(x)
             v[:, 0] = U * (1.0 - DEFICIT * np.exp(-np.clip(behind, 0, None) / L_DECAY) * (behind > 0))
             v[:, 1] = A * np.sin(2 * np.pi * f_shed * t) * (behind > 0)
+            if u_over_u is not None:
+                v[:, 0] = U * u_over_u(behind / D)
+            if overlay is not None:
+                u_prime = overlay(behind, t)
+                v += u_prime
             if moving:
                 v[:, 0] -= U  # the lab frame: liquid at rest far away, body at -U
             grp = fr.create_group(f"{n:06d}")
             grp.attrs["time"] = t
             grp["id"] = np.arange(len(x), dtype=np.uint32)
             grp["positions"], grp["velocities"] = x, v
+            if overlay is not None:
+                grp["induced_velocity"] = u_prime
             if moving:
                 grp["boundary_positions"] = np.vstack([floor, cyl + [centre_x - CENTRE[0], 0, 0]])
                 grp["boundary_velocities"] = np.where(body[:, None] == 1, [-U, 0.0, 0.0], 0.0)

@@ -81,6 +81,8 @@ def test_report_holds_tables_commands_code_version_and_names_what_is_missing(res
         assert "experiments/scenes/cylinder_static_quick.json" in text  # the scene
     assert "<td>here (filament)</td>" in page  # Table 1's rows became an HTML table
     assert "| WCSPH | here (wcsph) |" in md
+    # 40 steps of 2 ms (wcsph's two stage columns of 1 ms each): 0.08 s of step time.
+    assert "| bunny_quick_wcsph.h5 | bunny_quick | wcsph | completed | 2 | 40 | 0.1 |" in md
 
 
 def test_every_image_of_the_page_is_embedded_and_decodes(results):
