@@ -278,8 +278,16 @@ Hdf5Output::Hdf5Output(const std::string& path, const Simulation& sim,
   }
   if (mode == OutputMode::kAppend) {
     reopen(sim, command_line);
-  } else {
+    return;
+  }
+  try {
     create(sim, command_line);
+  } catch (const H5::Exception& e) {
+    // The file cannot take its metadata (disk full): closing it would fail again, and HDF5 then
+    // crashes at exit, so the handle is abandoned and the caller told to discard the file.
+    (void)impl_.release();
+    throw CreateFailed(std::string("cannot write the HDF5 file's metadata (") + e.getFuncName() +
+                       ": " + e.getDetailMsg() + ")");
   }
 }
 
@@ -464,7 +472,13 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return fl.id[a] < fl.id[b]; });
   char name[32];
   std::snprintf(name, sizeof name, "%06d", impl_->frame_count);
-  H5::Group g = impl_->frames.createGroup(name);
+  // Written as an anonymous group, linked into /frames once its data is flushed, and listed in
+  // the sidecar after that: a write that fails midway (disk full) leaves no frame listed in
+  // either that cannot be read.
+  const hid_t id = H5Gcreate_anon(impl_->file.getId(), H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw H5::GroupIException("Hdf5Output::writeFrame", "H5Gcreate_anon failed");
+  H5::Group g(id);
+  if (H5Iget_ref(id) > 1) H5Idec_ref(id);  // the wrapper holds its own reference
   writeScalarAttribute(g, "time", H5::PredType::NATIVE_DOUBLE, state.time);
   writeScalarAttribute(g, "step", H5::PredType::NATIVE_INT64, state.step);
   // Every declared per-frame field of the liquid, rows sorted by particle id.
@@ -494,9 +508,12 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
       if (c.info.has(kPerFrame))
         std::visit([&](const auto& values) { writeField(target, c.info, values); }, c.values);
   }
+  flush();
+  if (H5Olink(g.getId(), impl_->frames.getId(), name, H5P_DEFAULT, H5P_DEFAULT) < 0)
+    throw H5::GroupIException("Hdf5Output::writeFrame", "H5Olink failed");
+  impl_->file.flush(H5F_SCOPE_GLOBAL);
   impl_->xdmf.addFrame(name, state.time, fl.size());
   ++impl_->frame_count;
-  flush();
 }
 
 void Hdf5Output::appendStep(const StepRecord& r) {

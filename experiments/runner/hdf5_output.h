@@ -47,6 +47,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,13 @@ enum class OutputMode { kCreate, kAppend };
 
 class Hdf5Output {
  public:
+  // kCreate could not write the new file's metadata (disk full): the file is left open and
+  // unusable; the process should delete it and end without closing it (std::_Exit).
+  class CreateFailed : public std::runtime_error {
+   public:
+    using std::runtime_error::runtime_error;
+  };
+
   // kCreate: creates (truncates) `path` and writes metadata, parameters and the static boundary.
   // kAppend: reopens an existing output of the same scene and variant and cuts it back to the
   // simulation's current step; throws std::runtime_error if it cannot be read or does not fit.

@@ -360,6 +360,14 @@ int runWakeRun(int argc, char** argv) {
   try {
     output.emplace(out_path, *sim, commandLine(argc, argv),
                    append ? wake::OutputMode::kAppend : wake::OutputMode::kCreate);
+  } catch (const wake::Hdf5Output::CreateFailed& e) {
+    // Nothing of the run is in it; HDF5 cannot close it (see CreateFailed).
+    std::error_code ec;
+    std::filesystem::remove(out_path, ec);
+    std::filesystem::remove(wake::xdmfPathFor(out_path), ec);
+    std::cerr << "wake-run: " << out_path << ": " << e.what() << "; nothing was kept\n";
+    std::cerr.flush();
+    std::_Exit(1);
   } catch (const std::exception& e) {
     std::cerr << "wake-run: " << out_path << ": " << e.what() << "\n";
     return append ? 2 : 1;  // an existing file that does not fit the checkpoint is bad input

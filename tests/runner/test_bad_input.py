@@ -822,6 +822,42 @@ def test_out_of_memory_is_reported(tmp_path):
                                "memory than this machine gives it"), r.stderr
 
 
+@pytest.mark.parametrize("limit", [1_000_000, 1_100_000, 1_200_000, 1_300_000])
+def test_output_write_fails_while_it_is_created(tmp_path, limit):
+    """The metadata and the boundary (about 1.3 MB) do not fit: this ended in a segmentation
+    fault, with an unreadable file ("truncated file", "addr overflow") left behind."""
+    out = tmp_path / "full.h5"
+    r = subprocess.run([str(WAKE_RUN), str(SCENES / "dam_break_quick.json"), "--steps", "20",
+                        "--quiet", "--threads", "2", "--out", str(out)], capture_output=True,
+                       text=True, timeout=120, preexec_fn=_file_size_limit(limit))
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    # HDF5's C++ destructors may print their failed closes before it.
+    last = r.stderr.splitlines()[-1]
+    assert last.startswith(f"wake-run: {out}: cannot write the HDF5 file's metadata ("), last
+    assert last.endswith("; nothing was kept"), last
+    assert not out.exists() and not out.with_suffix(".xmf").exists()
+
+
+@pytest.mark.parametrize("limit", [1_500_000, 2_100_000, 2_300_000, 2_600_000, 3_000_000,
+                                   3_500_000])
+def test_output_write_fails_during_the_first_frames(tmp_path, limit):
+    """A frame is listed (in /frames and in the .xmf) only once it is complete: a write that
+    fails midway left a half-written frame listed, and reading it, /steps or read_run failed."""
+    out = tmp_path / "full.h5"
+    r = subprocess.run([str(WAKE_RUN), str(SCENES / "dam_break_quick.json"), "--steps", "200",
+                        "--quiet", "--threads", "2", "--output-interval", "0.002",
+                        "--out", str(out)], capture_output=True, text=True, timeout=120,
+                       preexec_fn=_file_size_limit(limit))
+    assert r.returncode == 1, (r.returncode, r.stderr)
+    with h5py.File(out, "r") as f:
+        frames = len(assert_frames_good(f))  # reads every listed frame
+        for column in f["steps"].values():
+            column[...]
+    xmf = out.with_suffix(".xmf")
+    listed = xmf.read_text().count("<Time Value") if xmf.exists() else 0
+    assert listed == frames, (listed, frames)
+
+
 def test_output_write_fails_mid_run(tmp_path):
     out = tmp_path / "full.h5"
     r = subprocess.run([str(WAKE_RUN), str(SCENES / "dam_break_quick.json"), "--steps", "200",
