@@ -24,6 +24,7 @@ from skimage.measure import marching_cubes
 
 from analysis.figures import save_figure
 from analysis import sph_kernels
+from analysis.progress import ProgressLine
 from analysis.surface_metrics import frame_volumes
 from analysis.wake_metrics import vorticity
 from analysis.wake_results import read_run
@@ -77,23 +78,29 @@ def splat(points, weights, h, lo, cell, shape, kernel="cubic_spline") -> np.ndar
     """sum_j weights_j W(|g - x_j|) at the nodes g = lo + cell * index of a grid of `shape`
     (W: analysis/sph_kernels.py)."""
     points = np.asarray(points, float)
+    weights = np.broadcast_to(np.asarray(weights, float), (len(points),))
     grid = np.zeros(int(np.prod(shape)))
     base = np.floor((points - lo) / cell).astype(np.int64)
     reach = int(math.ceil(h / cell))
     offsets = np.arange(-reach, reach + 2)
     shape = np.asarray(shape)
+    # Node offsets along z at once (N, K), x and y in loops; one bincount per x offset.
+    iz = base[:, 2:3] + offsets[None, :]
+    dz2 = (lo[2] + iz * cell - points[:, 2:3]) ** 2
+    ok_z = (iz >= 0) & (iz < shape[2])
     for ox in offsets:
+        ix = base[:, 0] + ox
+        dx = lo[0] + ix * cell - points[:, 0]
+        flats, values = [], []
         for oy in offsets:
-            idx = base[:, :2] + [ox, oy]
-            ok_xy = np.all((idx >= 0) & (idx < shape[:2]), axis=1)
-            for oz in offsets:
-                iz = base[:, 2] + oz
-                node = np.column_stack([idx, iz])
-                r = np.linalg.norm(lo + node * cell - points, axis=1)
-                ok = ok_xy & (iz >= 0) & (iz < shape[2]) & (r < h)
-                flat = np.ravel_multi_index(node[ok].T, tuple(shape))
-                grid += np.bincount(flat, weights=weights[ok] * sph_kernels.value(r[ok], h, kernel),
-                                    minlength=grid.size)
+            iy = base[:, 1] + oy
+            dy = lo[1] + iy * cell - points[:, 1]
+            ok_xy = (ix >= 0) & (ix < shape[0]) & (iy >= 0) & (iy < shape[1])
+            r = np.sqrt((dx**2 + dy**2)[:, None] + dz2)
+            ok = ok_xy[:, None] & ok_z & (r < h)
+            flats.append(((ix * shape[1] + iy)[:, None] * shape[2] + iz)[ok])
+            values.append(np.broadcast_to(weights[:, None], ok.shape)[ok] * sph_kernels.value(r[ok], h, kernel))
+        grid += np.bincount(np.concatenate(flats), weights=np.concatenate(values), minlength=grid.size)
     return grid.reshape(tuple(shape))
 
 
@@ -317,7 +324,12 @@ def scene_figure(results, base, out, text, scene=None, frame=-1, cell_spacings=0
     (particle_colour: "vorticity" |omega| or "speed")."""
     name, runs, missing = scene_runs(results, base, scene, figure)
     vort = particle_colour == "vorticity"
-    panels = {v: prepare(r, frame, cell_spacings, with_vorticity=vort) for v, r in runs.items()}
+    line = ProgressLine(figure)
+    panels = {}
+    for k, (v, r) in enumerate(runs.items()):
+        line.update(f"{v} ({k + 1}/{len(runs)}), frame {frame}")
+        panels[v] = prepare(r, frame, cell_spacings, with_vorticity=vort)
+    line.update("drawing")
     norm = speed_norm(panels.values())
     if vort:
         top = max(float(np.percentile(p["vorticity"], 99)) for p in panels.values())
@@ -337,7 +349,9 @@ def scene_figure(results, base, out, text, scene=None, frame=-1, cell_spacings=0
     fig.suptitle(_suptitle(text, name, missing) + "\ntop: liquid surface (colour field c = 1/2) by speed; "
                  f"bottom: particles by {plabel.split()[0]}, filaments red, vortex particles x", fontsize=10)
     save_figure(fig, out)
+    line.update("near-wake close-up")
     write_near_wake(runs, out, text, name, missing, frame)
+    line.done(f"{out} and its close-up written")
 
 
 def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacings=0.75, figure="scene figure"):
@@ -347,7 +361,14 @@ def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacing
     # One view box for the whole sequence, so that a moving obstacle is seen moving.
     boxes = [frame_box(runs[v], k) for v in runs for k in chosen[v]]
     box = (np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0))
-    panels = {v: [prepare(r, k, cell_spacings, box) for k in chosen[v]] for v, r in runs.items()}
+    line = ProgressLine(figure)
+    panels = {}
+    for n, (v, r) in enumerate(runs.items()):
+        panels[v] = []
+        for k in chosen[v]:
+            line.update(f"{v} ({n + 1}/{len(runs)}), frame {k}")
+            panels[v].append(prepare(r, k, cell_spacings, box))
+    line.update("drawing")
     frames = max(len(ps) for ps in panels.values())
     norm = speed_norm([p for row in panels.values() for p in row])
     fig = plt.figure(figsize=(3.8 * frames + 0.8, 2.9 * len(panels) + 0.6))
@@ -362,7 +383,9 @@ def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacing
     fig.suptitle(_suptitle(text, name, missing) + "\nliquid surface (colour field c = 1/2) in time",
                  fontsize=10)
     save_figure(fig, out)
+    line.update("near-wake close-up")
     write_near_wake(runs, out, text, name, missing, -1)
+    line.done(f"{out} and its close-up written")
 
 
 def near_wake_path(out) -> Path:
