@@ -157,6 +157,7 @@ void readWake(JsonReader r, SceneConfig& s) {
                       ? WakeParameters::Circulation::kPaper
                       : WakeParameters::Circulation::kPhysical;
   w.paper_scale = r.number("paper_scale", w.paper_scale, Range::positive());
+  w.paper_core_speed = r.number("paper_core_speed", w.paper_core_speed, Range::nonNegative());
   // Eqs. 6-7 give a section loop's circulation from one separation point; a shed line takes
   // its half period's flux.
   if (shedding && w.circulation == WakeParameters::Circulation::kPaper)

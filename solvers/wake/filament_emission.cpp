@@ -1,5 +1,6 @@
 #include "wake/filament_emission.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -54,9 +55,17 @@ ShedVortex shedVortexAt(const SimulationState& state, const SeparationResult& se
   const double d = std::sqrt(best);
   const double wv = state.kernel.value(d);
   if (!(wv > 0.0)) return {};
-  return paperShedVortex(separation.reynolds[s], n,
-                         state.liquid.velocity[j] - state.boundary.velocity[s], d, wv,
-                         state.boundary.volume[s], w.core_radius, w.paper_scale);
+  ShedVortex vortex = paperShedVortex(separation.reynolds[s], n,
+                                      state.liquid.velocity[j] - state.boundary.velocity[s], d, wv,
+                                      state.boundary.volume[s], w.core_radius, w.paper_scale);
+  // Eq. 7 gives 1.6e4-6e8 (m^4/s) on the quick cylinder, a core spinning at up to 1e8 m/s: the
+  // weakly compressible liquid (c = 40 m/s) cannot carry it, so the core speed is limited
+  // (a deviation from the paper; paper_core_speed 0 keeps Eq. 7 as printed).
+  if (w.paper_core_speed > 0.0)
+    vortex.circulation =
+        std::min(vortex.circulation,
+                 coreSpeedCirculation(w.core_radius, w.paper_core_speed * norm(w.flow_velocity)));
+  return vortex;
 }
 
 }  // namespace

@@ -19,6 +19,11 @@ ShedVortex paperShedVortex(double reynolds, const Vec3& normal, const Vec3& rela
   return out;
 }
 
+double coreSpeedCirculation(double core_radius, double max_core_speed) {
+  // u(r) = Gamma r / (2 pi (r^2 + delta^2)) peaks at r = delta with Gamma / (4 pi delta).
+  return 4.0 * std::numbers::pi * core_radius * max_core_speed;
+}
+
 ShedVortex physicalShedVortex(const Vec3& normal, const Vec3& edge_velocity,
                               double emission_frequency) {
   if (!(emission_frequency > 0.0))

@@ -19,6 +19,11 @@ ShedVortex paperShedVortex(double reynolds, const Vec3& normal, const Vec3& rela
                            double distance, double kernel_value, double boundary_volume,
                            double core_radius, double scale);
 
+// The largest circulation a filament of core radius delta may carry so that the peak of its
+// induced speed, Gamma / (4 pi delta) for a straight Rosenhead-Moore line (at distance delta),
+// does not exceed max_core_speed: 4 pi delta max_core_speed, m^2/s.
+double coreSpeedCirculation(double core_radius, double max_core_speed);
+
 // The physical mode: a separating boundary layer sheds vorticity at the rate U_e^2 / 2 (its
 // vorticity flux, integral of omega u across the layer), so one emission period 1/f carries
 // Gamma = U_e^2 / (2 f), U_e the edge speed (the mean liquid speed relative to the obstacle

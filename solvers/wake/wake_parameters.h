@@ -95,7 +95,8 @@ struct WakeParameters {
   double core_radius = 0.0;
 
   // How a filament's circulation is set (METHOD.md section 6).
-  //  kPaper: Eqs. 6-7 literally, Gamma = paper_scale * |omega_s| pi delta^2 with
+  //  kPaper: Eqs. 6-7 literally (up to paper_core_speed's limit below),
+  //    Gamma = paper_scale * |omega_s| pi delta^2 with
   //    omega_s = Re_s (n_s x v_j) |d_sj| / (W(d_sj, h) V_s). Not dimensionally consistent
   //    (Gamma in m^4/s); its size depends on the units, hence the scale factor.
   //  kPhysical: the vorticity flux shed by a separating boundary layer during one emission
@@ -105,6 +106,14 @@ struct WakeParameters {
   enum class Circulation { kPhysical, kPaper };
   Circulation circulation = Circulation::kPhysical;
   double paper_scale = 1.0;
+  // kPaper: Gamma = min(Eq. 7, 4 pi delta paper_core_speed |v0|), the limit being the
+  // circulation whose core (a straight Rosenhead-Moore line's peak, Gamma / (4 pi delta)) turns
+  // at paper_core_speed |v0|. A deviation from the paper: as printed, Eq. 7 gives 1.6e4-6e8
+  // m^4/s on the quick cylinder and the first event sends the liquid past c. 0.25 is the
+  // largest of 1, 0.5, 0.25, 0.1 at which the quick cylinder's liquid stays below c / 4 (density
+  // error about Mach^2, 6 %) over 16 s: at 0.5 it reaches 11.7 m/s, at 1 a splash leaves the
+  // domain at 1.8 s. 0: no limit, Eqs. 6-7 as printed.
+  double paper_core_speed = 0.25;
 
   // How a section's nodes are ordered into a closed polygon (METHOD.md section 6).
   //  kAngle: by angle around the section's centroid in plane alpha (star-shaped sections).

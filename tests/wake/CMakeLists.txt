@@ -9,11 +9,13 @@ wake_add_gtest(wake_tests
 
 # The same on whole scenes (seconds each): a frozen filament in a tank, emission timing and
 # removal on the static cylinder channel, checkpoint and resume of the filament variant, the
-# vortex particle variant's emission against a brute-force oracle.
+# vortex particle variant's emission against a brute-force oracle, the paper's Eqs. 6-7 as printed
+# and with the core-speed limit.
 wake_add_gtest(wake_physics_tests
   SOURCES frozen_filament_test.cpp filament_scene_test.cpp filament_checkpoint_test.cpp
           vortex_particle_stage_test.cpp evaluation_interval_test.cpp
           tree_summation_scene_test.cpp alternating_shedding_test.cpp wake_state_test.cpp
+          paper_circulation_scene_test.cpp
   LIBS wake_runner wake_synthesis LABELS physics)
 target_compile_definitions(wake_physics_tests
   PRIVATE WAKE_SCENE_DIR="${CMAKE_SOURCE_DIR}/experiments/scenes")

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "core/smoothing_kernel.h"
+#include "vortex/biot_savart.h"
+#include "vortex/filament_set.h"
 
 namespace wake {
 namespace {
@@ -57,6 +61,31 @@ TEST(ShedCirculation, PhysicalModeSheddingFluxPerPeriod) {
   EXPECT_EQ(along.vorticity, (Vec3{}));
   EXPECT_NEAR(along.circulation, 0.4, 1e-15);
   EXPECT_THROW(physicalShedVortex({0, 1, 0}, {1, 0, 0}, 0.0), std::invalid_argument);
+}
+
+// The paper mode's limit: Gamma = 4 pi delta u_max makes a straight Rosenhead-Moore line's
+// peak induced speed, Gamma r / (2 pi (r^2 + delta^2)) at r = delta, exactly u_max. Checked on a
+// line 100 m long (segments of 0.25 m, exact-segment quadrature, the return leg switched off):
+// at z = 0 its end corrections are (delta / 50 m)^2 = 2.5e-5 relative.
+TEST(ShedCirculation, CoreSpeedCirculationSpinsTheCoreAtTheGivenSpeed) {
+  const double delta = 0.25, u_max = 0.75;
+  const double gamma = coreSpeedCirculation(delta, u_max);
+  EXPECT_NEAR(gamma, 4.0 * 3.14159265358979323846 * 0.25 * 0.75, 1e-14);
+  std::vector<Vec3> nodes;
+  for (int k = 0; k <= 400; ++k) nodes.push_back({0.0, 0.0, -50.0 + 0.25 * k});
+  std::vector<std::uint8_t> enabled(nodes.size(), 1);
+  enabled.back() = 0;  // the closing segment from the top back to the bottom
+  FilamentSet line;
+  line.add(nodes, gamma, delta, enabled);
+  std::vector<Vec3> points, velocity;
+  for (int k = 1; k <= 40; ++k) points.push_back({0.025 * k, 0.0, 0.0});
+  velocity.resize(points.size());
+  inducedVelocity(line, points, velocity, {BiotSavartMethod::kExactSegment});
+  double peak = 0.0, at = 0.0;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (norm(velocity[k]) > peak) peak = norm(velocity[k]), at = points[k].x;
+  EXPECT_NEAR(at, delta, 1e-12);
+  EXPECT_NEAR(peak, u_max, 1e-4 * u_max);
 }
 
 }  // namespace
