@@ -2,15 +2,17 @@
 that scores what a wake variant does not prescribe: the velocity part it is given (by default the
 liquid's own SPH part v - u', never the synthesised overlay u', which a shedding mode sets).
 
-A developed street is a strong and narrow-band oscillation of the cross-flow velocity on the
-wake centreline. Three conditions, each with its measured margin (docs/validation.md, "Street
-detector"):
+A street is a coherent oscillation of the cross-flow velocity on the wake centreline, clearly
+above the particle noise of the liquid. Three conditions:
 - strength: the mean centreline v'_rms/U over x/D = 1, 1.5, 2 and 3 is at least STREET_V_RMS
-  (0.08; a laminar street carries several tenths of U there, particle noise in a coarse liquid
-  0.03-0.05);
-- coherence: at least STREET_PEAK_SHARE (0.3) of the centreline v' power above the lowest
-  resolved frequency lies within +-20 % of the spectral peak (broadband noise spreads it);
+  (0.06, 1.5x the particle noise of plain WCSPH on the quick cylinder, 0.040 there; a developed
+  laminar street carries several tenths of U, so a weak street passes too, and the
+  strength is reported beside the verdict);
+- coherence: at least STREET_PEAK_SHARE (0.35) of the centreline v' power above the lowest
+  resolved frequency lies within +-20 % of the spectral peak (plain WCSPH's noise: 0.22; a
+  street's: 0.5-0.9);
 - length: the record holds at least MIN_PERIODS periods of the peak frequency.
+The measured values behind the thresholds are in docs/validation.md ("Street detector").
 Only a run that passes all three has a Strouhal number here; otherwise `strouhal` is NaN and
 `reason` says which condition failed.
 
@@ -26,8 +28,8 @@ import numpy as np
 from analysis import near_wake
 from analysis.spectra import spectral_peak
 
-STREET_V_RMS = 0.08
-STREET_PEAK_SHARE = 0.3
+STREET_V_RMS = 0.06
+STREET_PEAK_SHARE = 0.35
 PEAK_BAND = 0.2  # relative half-width of the band around the peak counted as the street's
 STRENGTH_PROBES = (1.0, 1.5, 2.0, 3.0)
 

@@ -1,5 +1,5 @@
-# The near wake of the quick static cylinder against experiment (test_cylinder_near_wake.py): four
-# 16 s runs of wake-run, one thread each, about 6 minutes in all.
+# The near wake of the quick static cylinder (test_cylinder_near_wake.py): seven 24 s runs of
+# wake-run, one thread each, about 10 minutes in all on an idle 2-core machine.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME near_wake_cylinder_validation
