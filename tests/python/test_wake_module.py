@@ -342,7 +342,10 @@ def test_declared_fields_counters_and_groups_are_what_the_output_holds(tmp_path)
         assert f["steps"]["filaments_alive"][-1] == sim.step_counters()["filaments_alive"]
         assert set(last["filaments"].keys()) == set(group.keys())
         assert last["filaments"]["circulation"].attrs["unit"] in ("m^2/s", b"m^2/s")
-        assert "induced_velocity" not in last  # checkpoint only, as declared
+        # u' is written per frame (the near-wake statistics split v into u' and v - u'), rows
+        # by id like the velocities, with its unit.
+        assert last["induced_velocity"].shape == last["velocities"].shape
+        assert last["induced_velocity"].attrs["unit"] in ("m/s", b"m/s")
 
 
 def test_micropolar_declares_its_micro_rotation():
