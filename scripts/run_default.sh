@@ -35,6 +35,16 @@ if [[ ! -f "$sections" ]]; then
     --time "$cylinder_time" --threads "$threads" \
     --out "$sections" --quiet
 fi
+# The paper's method as printed ("paper, literal"): the section loops with Eqs. 6-7's
+# circulation at scale 1, whose core speed is limited to 0.25 |v0| (wake.paper_core_speed; as
+# printed, Eq. 7 stops the run at the first event: docs/method_choices.md), in the same Cv.
+literal="$out/cylinder_static_quick_filament_paper_literal.h5"
+if [[ ! -f "$literal" ]]; then
+  "$build/experiments/runner/wake-run" "$root/experiments/scenes/cylinder_static_quick.json" \
+    --variant filament --set wake.emission=sections --set wake.circulation=paper \
+    --set wake.region_margin=1.5 --time "$cylinder_time" --threads "$threads" \
+    --out "$literal" --quiet
+fi
 runs=("$out"/cylinder_static_quick_*.h5 "$out"/bunny_quick_*.h5 "$out"/cylinder_moving_quick_*.h5)
 $py -m analysis.stage_table "${runs[@]}" --out "$out/timings"
 $py -m paper_figures.table1 "$out" --scene bunny_quick --out "$out/table1"
