@@ -37,6 +37,7 @@ import numpy as np
 
 from analysis.batch_means import interval
 from analysis.mean_flow import mean_flow
+from analysis.memory import keep_freed_memory
 from analysis.near_wake_probes import (FIELDS, MEAN_FLOW_X_OVER_D, PART_LABELS, PARTS, PROBE_X_OVER_D,  # noqa: F401
                                        PROBE_Y_OVER_D, SURFACE_BOX_HALF_WIDTH_OVER_D, SURFACE_BOX_X_OVER_D,
                                        Body, NearWake, NearWakeSampler, ProbeSeries, body_of, collect,
@@ -199,6 +200,7 @@ def main(argv=None):
     ap.add_argument("--skip", type=float, default=0.3, help="fraction of the run left out (default 0.3)")
     ap.add_argument("--csv", help="write the per-probe table (every part) here")
     a = ap.parse_args(argv)
+    keep_freed_memory()
     nw = collect(a.run, a.skip)
     all_rows = []
     for part in PARTS:

@@ -7,6 +7,7 @@ import multiprocessing
 import os
 import queue as queue_module
 
+from analysis.memory import keep_freed_memory
 from analysis.progress import ProgressLine
 
 _queue = None  # the worker's channel back to the parent's progress line
@@ -32,6 +33,7 @@ def default_jobs(count: int) -> int:
 def map_runs(fn, items: dict, jobs: int | None = None, label: str = "analysis") -> dict:
     """{key: fn(item, report)} for items {key: item}; fn calls report(text) with its progress
     (e.g. "frame 40/161"). Results come back in the input's order."""
+    keep_freed_memory()  # before the fork, so that every worker has it
     jobs = default_jobs(len(items)) if jobs is None else max(1, min(jobs, len(items)))
     line = ProgressLine(label)
     busy, done, results = {}, 0, {}

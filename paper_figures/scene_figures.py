@@ -24,6 +24,7 @@ from skimage.measure import marching_cubes
 
 from analysis.figures import save_figure
 from analysis import sph_kernels
+from analysis.memory import keep_freed_memory
 from analysis.progress import ProgressLine
 from analysis.surface_metrics import frame_volumes
 from analysis.wake_metrics import vorticity
@@ -322,6 +323,7 @@ def scene_figure(results, base, out, text, scene=None, frame=-1, cell_spacings=0
                  particle_colour="vorticity"):
     """Figures 4-5: columns = variants present; rows = surface view (speed), particle view
     (particle_colour: "vorticity" |omega| or "speed")."""
+    keep_freed_memory()
     name, runs, missing = scene_runs(results, base, scene, figure)
     vort = particle_colour == "vorticity"
     line = ProgressLine(figure)
@@ -356,6 +358,7 @@ def scene_figure(results, base, out, text, scene=None, frame=-1, cell_spacings=0
 
 def sequence_figure(results, base, out, text, scene=None, frames=4, cell_spacings=0.75, figure="scene figure"):
     """Figure 6: rows = variants present (the paper's order top to bottom), columns = times."""
+    keep_freed_memory()
     name, runs, missing = scene_runs(results, base, scene, figure)
     chosen = sequence_frames({v: frame_times(r) for v, r in runs.items()}, frames)
     # One view box for the whole sequence, so that a moving obstacle is seen moving.
