@@ -181,6 +181,13 @@ void readWake(JsonReader r, SceneConfig& s) {
   w.budget_removal = r.choice("budget_removal", "longest", {"longest", "oldest"}) == "oldest"
                          ? WakeParameters::BudgetRemoval::kOldest
                          : WakeParameters::BudgetRemoval::kLongest;
+  if (shedding)
+    w.vortex_emission_frequency = r.number("vortex_emission_frequency", w.vortex_emission_frequency,
+                                           {0.0, 1.0e6, true, false});
+  else if (r.has("vortex_emission_frequency"))
+    r.fail("vortex_emission_frequency",
+           "applies to the shedding mode; in the sections mode the vortex particles share "
+           "wake.emission_frequency");
   w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
   w.vortex_particle_method =
       r.choice("vortex_particle_method", "baseline", {"baseline", "full"}) == "full"

@@ -65,7 +65,16 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
   if (threads > 0) omp_set_num_threads(threads);
   threads_ = omp_get_max_threads();
   state_ = buildInitialState(scene_, &obstacles_);
-  // What the shedding mode derives from the sampled obstacle is recorded with the scene.
+  if (settle_start && scene_.relaxation_time > 0.0) {
+    Pipeline forces;
+    forces.append(
+        settlingGuard(stop_requested, minimumTimeStep(scene_.sph), scene_.relaxation_time));
+    appendSphDensityAndForceStages(forces, *state_);
+    relaxation_ = relaxStart(*state_, forces, scene_.relaxation_time, scene_.relaxation_damping);
+  }
+  pipeline_ = info.make(*state_);
+  // What the shedding mode derives from the sampled obstacle (and the clock the variant's
+  // pipeline runs on) is recorded with the scene.
   if (const WakeParameters& p = wakeState(*state_).parameters;
       p.emission == WakeParameters::Emission::kShedding) {
     nlohmann::json& w = scene_.resolved["wake"];
@@ -77,14 +86,6 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
     w["region_margin"] = p.region_margin;
     w["region_taper"] = p.region_taper;
   }
-  if (settle_start && scene_.relaxation_time > 0.0) {
-    Pipeline forces;
-    forces.append(
-        settlingGuard(stop_requested, minimumTimeStep(scene_.sph), scene_.relaxation_time));
-    appendSphDensityAndForceStages(forces, *state_);
-    relaxation_ = relaxStart(*state_, forces, scene_.relaxation_time, scene_.relaxation_damping);
-  }
-  pipeline_ = info.make(*state_);
 }
 
 void Simulation::step() {

@@ -5,6 +5,7 @@
 #include "variants/wcsph_stages.h"
 #include "wake/filament_wake_stages.h"
 #include "wake/vortex_particle_stages.h"
+#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
@@ -32,7 +33,14 @@ Pipeline makeFilamentSurfaceTensionPipeline(SimulationState& state) {
   return build(state, true, makeFilamentWakeStages());
 }
 
+// In the shedding mode the baseline keeps its own clock (WakeParameters::
+// vortex_emission_frequency): the street's frequency belongs to the filaments' pattern.
 Pipeline makeVortexParticlePipeline(SimulationState& state) {
+  WakeState& ws = wakeState(state);
+  if (ws.parameters.emission == WakeParameters::Emission::kShedding) {
+    ws.parameters.emission_frequency = ws.parameters.vortex_emission_frequency;
+    ws.next_emission_time = 1.0 / ws.parameters.emission_frequency;
+  }
   return build(state, false, makeVortexParticleStages());
 }
 

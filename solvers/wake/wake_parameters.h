@@ -173,6 +173,12 @@ struct WakeParameters {
   enum class BudgetRemoval { kOldest, kLongest };
   BudgetRemoval budget_removal = BudgetRemoval::kLongest;
 
+  // Vortex particle variant only, shedding mode: its own emission clock, events per second. The
+  // street's f = 2 St |v0| / D is the filaments' pattern, not the baseline's: the paper ran its
+  // comparison with every method at its f = 5, emitting wherever Eq. 4 finds separation (both
+  // sides at once). In the sections mode the baseline shares emission_frequency.
+  double vortex_emission_frequency = 5.0;
+
   // Vortex particle variant only (Shao et al. 2013, reconstructed): half-life of |omega_p| under
   // the artificial dissipation term, s.
   double vortex_half_life = 1.0;

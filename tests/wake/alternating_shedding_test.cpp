@@ -119,6 +119,40 @@ TEST(AlternatingShedding, StreetOnlyAboveTheOnsetAndNotGatedByReZero) {
   EXPECT_EQ(some, 1u);  // f = 2 x 0.210 x 1.5 / 1 = 0.63 Hz: one event, at t = 1.59 s
 }
 
+// The vortex particle baseline keeps its own clock in a shedding scene (the paper's f = 5 per s,
+// wake.vortex_emission_frequency) while the filaments run on the street's; each is recorded,
+// and the key is refused where it does nothing (the sections mode).
+TEST(AlternatingShedding, VortexParticleBaselineKeepsItsOwnClock) {
+  const SceneConfig scene = sheddingCylinder();
+  Simulation filaments(scene, "filament", makeDefaultRegistry(), 1);
+  Simulation particles(scene, "vortex_particle", makeDefaultRegistry(), 1);
+  const WakeParameters& street = wakeState(filaments.state()).parameters;
+  const WakeParameters& own = wakeState(particles.state()).parameters;
+  EXPECT_DOUBLE_EQ(street.emission_frequency, 2.0 * kStrouhal * 1.5 / street.body_width);
+  EXPECT_DOUBLE_EQ(own.emission_frequency, 5.0);
+  EXPECT_DOUBLE_EQ(wakeState(particles.state()).next_emission_time, 0.2);
+  EXPECT_DOUBLE_EQ(particles.scene().resolved["wake"]["emission_frequency"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(filaments.scene().resolved["wake"]["emission_frequency"].get<double>(),
+                   street.emission_frequency);
+  std::size_t emitting_steps = 0;
+  while (particles.state().time < 0.45) {
+    particles.step();
+    if (wakeState(particles.state()).diagnostics.elements_emitted > 0) ++emitting_steps;
+  }
+  EXPECT_EQ(emitting_steps, 2u);  // events at 0.2 s and 0.4 s, none from the street's 1.59 s
+  nlohmann::json doc = sheddingDocument();
+  doc["wake"]["vortex_emission_frequency"] = 2.0;
+  EXPECT_DOUBLE_EQ(parseScene(doc, "x.json").wake.vortex_emission_frequency, 2.0);
+  doc["wake"].erase("strouhal");
+  doc["wake"]["emission"] = "sections";
+  try {
+    parseScene(doc, "x.json");
+    ADD_FAILURE() << "accepted wake.vortex_emission_frequency in the sections mode";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("wake.vortex_emission_frequency"), std::string::npos);
+  }
+}
+
 // One call of emitShedFilaments per side on a developed flow, against a search of the
 // separation result written here.
 TEST(AlternatingShedding, OneVerticalLinePerSideWithTheShearLayersCirculation) {
