@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -94,6 +95,20 @@ void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, LiquidP
         const Vec3 x{block.min.x + (i + 0.5) * s, block.min.y + (j + 0.5) * s, z[k]};
         liquid.add(x, block.velocity, mass, rho[k], static_cast<std::uint32_t>(liquid.size()));
       }
+}
+
+void jitterStart(double fraction, double spacing, std::uint64_t seed, LiquidParticles& liquid) {
+  if (!(fraction > 0.0)) return;
+  // A stream of its own (the obstacles' sampling takes seed + 7919 (k + 1)), drawn in particle
+  // order: the same seed gives the same start for any thread count.
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double amplitude = fraction * spacing;
+  for (Vec3& x : liquid.position) {
+    x.x += amplitude * unit(rng);
+    x.y += amplitude * unit(rng);
+    x.z += amplitude * unit(rng);
+  }
 }
 
 TriangleMesh placedObstacleMesh(const SceneConfig& scene, std::size_t k) {
@@ -323,6 +338,7 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
     fillLiquidBlock(b, scene.sph, state->liquid);
   }
   requireLiquidInEveryBlock(scene, first_ids, state->liquid.id, false);
+  jitterStart(scene.start_jitter, scene.sph.spacing, scene.seed, state->liquid);
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     addObstacle(scene, k, obstacleSurface(scene, k, &geometry->emplace_back()), *state);
   std::vector<std::uint32_t> kept_ids;

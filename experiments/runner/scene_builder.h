@@ -21,6 +21,10 @@ void sampleTankWalls(const Tank& tank, double spacing, BoundaryParticles& bounda
 // Appends a block's liquid particles with mass rho0 s^3; ids continue from liquid.size().
 void fillLiquidBlock(const LiquidBlock& block, const SphParameters& sph, LiquidParticles& liquid);
 
+// Moves every liquid particle by up to fraction x spacing (m) along each axis, uniformly at
+// random from `seed` (discretisation.start_jitter); nothing for fraction 0.
+void jitterStart(double fraction, double spacing, std::uint64_t seed, LiquidParticles& liquid);
+
 // What the runner keeps of an obstacle to count liquid particles inside it each frame.
 struct ObstacleGeometry {
   std::shared_ptr<const MeshInsideTest> inside;  // the placed mesh at t = 0

@@ -80,6 +80,10 @@ struct SceneConfig {
   MicropolarParameters micropolar;
   WakeParameters wake;  // every 0 = "derived" default resolved
   int resort_interval = 20;
+  // discretisation.start_jitter: each start particle moved by up to this fraction of the spacing
+  // along each axis, uniformly at random from the scene's seed; 0 keeps the lattice. A run's
+  // realisation: seeds then differ in the start, so statistics can be given over several.
+  double start_jitter = 0.0;
 
   Tank tank;
   Domain domain;  // liquid must stay inside: the tank's inner box, extended by the headroom

@@ -53,6 +53,8 @@ void readDiscretisation(JsonReader r, SceneConfig& s) {
                         : Precision::kDouble;
   s.resort_interval =
       static_cast<int>(r.integer("resort_interval", s.resort_interval, Range::closed(0, 1e6)));
+  // Up to a quarter spacing: lattice sites half a spacing from a block's faces stay inside it.
+  s.start_jitter = r.number("start_jitter", s.start_jitter, Range::closed(0.0, 0.25));
   r.rejectUnknownKeys();
 }
 
