@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.near_wake import PART_LABELS, PARTS, PROBE_X_OVER_D, centreline_spectrum, collect, probe_stats
+from analysis.near_wake import PART_LABELS, PARTS, centreline_spectrum, collect, probe_stats
 from analysis.near_wake import summary
 
 TABLE_STATS = (("v_rms_2", "v'rms/U x/D=2"), ("v_rms_5", "v'rms/U x/D=5"), ("u_rms_2", "u'rms/U x/D=2"),
@@ -172,7 +172,6 @@ def _figure(curves: dict, png: Path):
         row[1].axvspan(0.19, 0.21, color="0.85", label="St 0.19-0.21 (subcritical experiments)")
         row[2].set_xlabel("x / D")
         row[2].set_ylabel(f"centreline v'_rms/U ({label}), 95 % interval")
-        row[2].set_xticks(PROBE_X_OVER_D)
         row[3].set_xlabel("x / D")
         row[3].set_ylabel(f"centreline mean u/U ({label}), 95 % band")
         row[3].axhline(0.0, color="0.6", lw=0.8)
@@ -181,4 +180,6 @@ def _figure(curves: dict, png: Path):
         row[0].legend(fontsize=8)
         row[1].legend(fontsize=8)
     fig.suptitle("near wake: total velocity v, the synthesis' overlay u', the liquid's SPH part v - u'")
-    save_figure(fig, png)
+    # Fixed margins for the fixed grid: tight_layout would measure every label of the 12 panels.
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.05, top=0.93, wspace=0.28, hspace=0.3)
+    save_figure(fig, png, tight=False)
