@@ -2,8 +2,10 @@
 fluctuations come to a real cylinder wake's, how much surface detail it makes in the near wake,
 and what a step costs.
 
-Near wake: the centreline v'_rms/U of analysis/near_wake.py at x/D = 1, 1.5, 2, 3 (from the
-body's centre) against REFERENCE, the particle-image velocimetry of Lourenco & Shih (1993) at
+Near wake: the centreline v'_rms/U of the liquid's own SPH part v - u' (analysis/near_wake.py's
+`liquid` part: what a variant does not prescribe; the overlay u' of a shedding mode is set by
+the scene, so a score of the total would read back the street's prescribed circulation) at x/D =
+1, 1.5, 2, 3 (from the body's centre) against REFERENCE, the particle-image velocimetry of Lourenco & Shih (1993) at
 Re = 3,900 as plotted beside the direct simulation of Tremblay (2001, PhD thesis, TU Muenchen,
 Figs. 3.25-3.26: <v'v'>/U^2 on the centreline 0.14, 0.35, 0.32, 0.23 at x/D = 1.06, 1.54, 2.02,
 3.00). These values were read off the printed figures by eye (about +-0.02 in <v'v'>/U^2,
@@ -12,7 +14,8 @@ Reynolds number differs (nominal 1,500 on cylinder_static_quick, resolved 30-100
 subcritical range the near-wake fluctuations change little with Re, which is what makes the
 comparison worth making. The score is the geometric mean of simulated over reference v'_rms over
 the four stations (1 = the experiment's level; 0.1 = a tenth of it); variants are ranked by
-|log(score)|, nearest the experiment first.
+|log(score)|, nearest the experiment first. The total's score is shown beside it, not ranked.
+Street: whether the liquid part sheds by analysis/street_detector.py.
 
 Surface detail: the rms free-surface elevation in the near-wake box (x/D 1-5, |y/D| <= 1), over
 D; ranked largest first (the paper's goal is visible wake detail; the rank says which variant
@@ -33,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from analysis.near_wake import collect, probe_stats, surface_stats
+from analysis.street_detector import detect
 from analysis.table_writer import write_tables
 from analysis.wake_results import median_stage_ms, read_run
 
@@ -41,8 +45,9 @@ from analysis.wake_results import median_stage_ms, read_run
 REFERENCE_V_RMS = {1.0: math.sqrt(0.14), 1.5: math.sqrt(0.35), 2.0: math.sqrt(0.32), 3.0: math.sqrt(0.23)}
 REFERENCE_LABEL = "Lourenco & Shih 1993 PIV, Re 3,900 (read from Tremblay 2001, Figs. 3.25-3.26)"
 
-HEADERS = ("variant",) + tuple(f"v'/v'exp x/D={x:g}" for x in REFERENCE_V_RMS) + (
-    "near-wake score", "rank near wake", "surface rms /D", "rank surface", "ms/step", "rank cost")
+HEADERS = ("variant",) + tuple(f"liquid v'/v'exp x/D={x:g}" for x in REFERENCE_V_RMS) + (
+    "near-wake score (liquid)", "rank near wake", "score of the total (not ranked)", "liquid street",
+    "surface rms /D", "rank surface", "ms/step", "rank cost")
 
 
 def near_wake_ratios(probe_rows: list[dict]) -> dict:
@@ -98,7 +103,9 @@ def collect_entries(runs: dict, skip: float = 0.3, wakes: dict | None = None, co
                 cost = median_stage_ms(read_run(path))["total"]
             except ValueError:
                 cost = math.nan
-        entries[variant] = {"ratios": near_wake_ratios(probe_stats(nw)),
+        entries[variant] = {"ratios": near_wake_ratios(probe_stats(nw, "liquid")),
+                            "total_score": score(near_wake_ratios(probe_stats(nw, "total"))),
+                            "street": detect(nw, "liquid")["sheds"],
                             "surface": surface_stats(nw)["elevation_rms_over_d"], "cost": cost}
     return entries
 
@@ -119,7 +126,9 @@ def ranking_report(runs: dict, out: Path, skip: float = 0.3, wakes: dict | None 
     if not ranked:
         return ""
     rows = [[r["variant"]] + [_cell(r["ratios"][x]) for x in REFERENCE_V_RMS]
-            + [_cell(r["score"]), _rank(r["rank_near"]), _cell(r["surface"], 4), _rank(r["rank_surface"]),
+            + [_cell(r["score"]), _rank(r["rank_near"]), _cell(r.get("total_score", math.nan)),
+               {True: "yes", False: "no"}.get(r.get("street"), "-"), _cell(r["surface"], 4),
+               _rank(r["rank_surface"]),
                _cell(r["cost"], 2), _rank(r["rank_cost"])]
             for r in ranked]
     md = write_tables(HEADERS, rows, Path(out))

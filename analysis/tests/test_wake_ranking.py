@@ -62,9 +62,13 @@ def test_report_cells_are_the_probe_statistics_and_step_medians(tmp_path):
     rows = {r.split(",")[0]: r.split(",") for r in lines[1:]}
     assert list(rows) == list(variants)
     path = tmp_path / "cylinder_static_quick_filament.h5"
-    direct = near_wake.summary(near_wake.collect(path))["v_rms_2"]
-    col = wr.HEADERS.index("v'/v'exp x/D=2")
+    nw = near_wake.collect(path)
+    direct = near_wake.summary(nw, "liquid")["v_rms_2"]
+    col = wr.HEADERS.index("liquid v'/v'exp x/D=2")
     assert float(rows["filament"][col]) == float(f"{direct / math.sqrt(0.32):.3f}")
+    # The total's score is the same geometric mean over the total's probes, shown unranked.
+    total = wr.score(wr.near_wake_ratios(near_wake.probe_stats(nw, "total")))
+    assert float(rows["filament"][wr.HEADERS.index("score of the total (not ranked)")]) == float(f"{total:.3f}")
     costs = {v: median_stage_ms(read_run(tmp_path / f"cylinder_static_quick_{v}.h5"))["total"] for v in variants}
     assert costs["wcsph"] < costs["filament"] < costs["filament_st"]  # the synthetic step tables
     rank_cost = wr.HEADERS.index("rank cost")
@@ -80,3 +84,19 @@ def test_command_line_writes_the_tables_and_names_a_missing_scene(tmp_path, caps
     assert (tmp_path / "rank.md").exists() and (tmp_path / "rank.tex").exists()
     with pytest.raises(SystemExit, match="no bunny_quick_<variant>.h5"):
         wr.main([str(tmp_path), "--scene", "bunny_quick", "--out", str(tmp_path / "none")])
+
+
+def test_the_ranking_scores_the_liquid_part_not_the_prescribed_overlay(tmp_path):
+    """A run whose street is all overlay (a sine u' across the flow behind the body on top of the
+    closed-form liquid wake): the ranked score is the liquid's, the total's is shown apart."""
+    from analysis.tests.test_near_wake import write_wake
+    from analysis.tests.test_near_wake_parts import overlay
+
+    path = write_wake(tmp_path / "split.h5", overlay=overlay)
+    entry = wr.collect_entries({"filament": path}, skip=0.0, costs={"filament": 1.0})["filament"]
+    nw = near_wake.collect(path, skip=0.0)
+    liquid = wr.near_wake_ratios(near_wake.probe_stats(nw, "liquid"))
+    total = wr.near_wake_ratios(near_wake.probe_stats(nw, "total"))
+    assert entry["ratios"] == liquid
+    assert entry["total_score"] == pytest.approx(wr.score(total))
+    assert wr.score(total) > 1.1 * wr.score(liquid)  # the overlay adds its sine to v'
