@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.stats import t as student_t
+from scipy.special import stdtrit  # Student's t quantile; scipy.stats takes longer to import
 
 BATCHES = 4
 CONFIDENCE = 0.95
@@ -27,7 +27,7 @@ def half_width(values, confidence: float = CONFIDENCE) -> float:
     v = np.asarray([x for x in values if np.isfinite(x)], float)
     if len(v) < 2:
         return math.nan
-    return float(student_t.ppf(0.5 + 0.5 * confidence, len(v) - 1) * v.std(ddof=1) / math.sqrt(len(v)))
+    return float(stdtrit(len(v) - 1, 0.5 + 0.5 * confidence) * v.std(ddof=1) / math.sqrt(len(v)))
 
 
 def interval(statistic, n: int, batches: int = BATCHES) -> tuple[float, float]:

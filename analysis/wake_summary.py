@@ -207,7 +207,8 @@ def summarise(results, scene, out, jobs=None) -> str:
     axes.flat[0].legend(fontsize=8)
     axes.flat[-1].axis("off")
     fig.suptitle(f"wake metrics in Cv - {scene}")
-    save_figure(fig, out.with_suffix(".png"))
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.08, top=0.9, wspace=0.3, hspace=0.35)
+    save_figure(fig, out.with_suffix(".png"), tight=False)  # fixed grid: no label measuring
     wakes = {v: a["near_wake"] for v, a in analysed.items()}
     costs = {v: a["cost"] for v, a in analysed.items()}
     near = near_wake_report(runs, out.with_name(out.name + "_near_wake"), wakes=wakes)
