@@ -36,7 +36,7 @@ if [[ ! -f "$sections" ]]; then
     --out "$sections" --quiet
 fi
 # The paper's method as printed ("paper, literal"): the section loops with Eqs. 6-7's
-# circulation at scale 1, whose core speed is limited to 0.25 |v0| (wake.paper_core_speed; as
+# circulation at scale 1, whose core speed is limited to 0.1 |v0| (wake.paper_core_speed; as
 # printed, Eq. 7 stops the run at the first event: docs/method_choices.md), in the same Cv.
 literal="$out/cylinder_static_quick_filament_paper_literal.h5"
 if [[ ! -f "$literal" ]]; then

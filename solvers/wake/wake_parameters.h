@@ -109,11 +109,12 @@ struct WakeParameters {
   // kPaper: Gamma = min(Eq. 7, 4 pi delta paper_core_speed |v0|), the limit being the
   // circulation whose core (a straight Rosenhead-Moore line's peak, Gamma / (4 pi delta)) turns
   // at paper_core_speed |v0|. A deviation from the paper: as printed, Eq. 7 gives 1.6e4-6e8
-  // m^4/s on the quick cylinder and the first event sends the liquid past c. 0.25 is the
-  // largest of 1, 0.5, 0.25, 0.1 at which the quick cylinder's liquid stays below c / 4 (density
-  // error about Mach^2, 6 %) over 16 s: at 0.5 it reaches 11.7 m/s, at 1 a splash leaves the
-  // domain at 1.8 s. 0: no limit, Eqs. 6-7 as printed.
-  double paper_core_speed = 0.25;
+  // m^4/s on the quick cylinder and the first event sends the liquid past c. 0.1 is the
+  // largest of 1, 0.5, 0.25, 0.1 at which the liquid stays below c / 4 (density error about
+  // Mach^2, 6 %) on the quick cylinder (16 s) and the paper one (measured to 5 s): at 0.25 the
+  // paper cylinder's reaches 13 m/s, at 0.5 the quick one's 11.7 m/s, at 1 a splash leaves the
+  // quick one's domain at 1.8 s. 0: no limit, Eqs. 6-7 as printed.
+  double paper_core_speed = 0.1;
 
   // How a section's nodes are ordered into a closed polygon (METHOD.md section 6).
   //  kAngle: by angle around the section's centroid in plane alpha (star-shaped sections).

@@ -1,7 +1,7 @@
 // The paper's method as printed on the quick static cylinder: section loops (wake.emission
 // "sections") with Eqs. 6-7's circulation (wake.circulation "paper", scale 1). As printed,
 // Eq. 7 gives 1e5-2e7 m^4/s at the first event (t = 0.2 s) and the liquid next to a loop is
-// sent to 8e5 m/s; with the core-speed limit (wake.paper_core_speed, default 0.25 |v0|) the run
+// sent to 8e5 m/s; with the core-speed limit (wake.paper_core_speed, default 0.1 |v0|) the run
 // goes on past the first events with every filament at the limit and the liquid's speed bounded.
 #include <gtest/gtest.h>
 
@@ -70,19 +70,19 @@ TEST(PaperCirculationScene, AsPrintedFaultsAtTheFirstEvent) {
 }
 
 // The default limit: five events (t = 0.2 ... 1.0 s, 10 filaments measured) and no fault.
-// Every filament carries the limit 4 pi delta 0.25 |v0| = 1.178 m^2/s (delta = h/2 = 0.25 m,
-// |v0| = 1.5 m/s): Eq. 7 exceeds it 790-fold or more at every point (930 m^4/s the least,
+// Every filament carries the limit 4 pi delta 0.1 |v0| = 0.471 m^2/s (delta = h/2 = 0.25 m,
+// |v0| = 1.5 m/s): Eq. 7 exceeds it 1,900-fold or more at every point (930 m^4/s the least,
 // over 16 s).
 // Speed bound: c / 4 = 10 m/s, where the weakly compressible liquid's density error (about
 // Mach^2) reaches 6 %; beyond it the liquid is no longer the solver's (as printed, the first
-// event gives 8e5 m/s). Measured: 3.5 m/s by 1 s, 3.0 m/s before the first event (the start),
-// 6.5 m/s over the whole 16 s.
+// event gives 8e5 m/s). Measured: 3.3 m/s by 1 s, 3.0 m/s before the first event (the start),
+// 4.6 m/s over the whole 16 s.
 TEST(PaperCirculationScene, LimitedCoreSpeedRunsPastTheFirstEvents) {
   const SceneConfig scene = paperAsPrinted(-1.0);
   const WakeParameters& w = scene.wake;
-  ASSERT_EQ(w.paper_core_speed, 0.25);
-  const double limit = coreSpeedCirculation(w.core_radius, 0.25 * norm(w.flow_velocity));
-  EXPECT_NEAR(limit, 4.0 * std::numbers::pi * 0.25 * 0.375, 1e-12);
+  ASSERT_EQ(w.paper_core_speed, 0.1);
+  const double limit = coreSpeedCirculation(w.core_radius, 0.1 * norm(w.flow_velocity));
+  EXPECT_NEAR(limit, 4.0 * std::numbers::pi * 0.25 * 0.15, 1e-12);
   Simulation sim(scene, "filament", makeDefaultRegistry(), 1);
   const Outcome r = runUntil(sim, 1.05);
   std::printf("t = %.3f s: %llu filaments emitted, max |v| %.3f m/s, max Gamma %.4f m^2/s\n",
