@@ -1,6 +1,9 @@
-// Read-only numpy views of std::vector storage owned by a Python object: no copy, and the array
-// keeps `owner` alive (numpy's base), so the memory outlives the owner's Python name. The view
-// stays valid only while the vector is neither resized nor reallocated.
+// Read-only numpy copies of std::vector storage. A step may reallocate or re-order the particle
+// arrays (the Z-order re-sort every resort_interval steps, an inflow adding particles), so an
+// array that pointed into them would dangle after the next step and reading it would be a
+// segmentation fault. A copy costs one memcpy of the field (about 0.3 MB for 12,000 particles'
+// positions) and stays what it was when it was read. Read-only, so that writing to it is not
+// mistaken for changing the simulation.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -21,41 +24,21 @@ inline pybind11::array markReadOnly(pybind11::array a) {
   return a;
 }
 
-// (N, 3) float64 over N Vec3.
-inline pybind11::array vectorView(const std::vector<Vec3>& v, pybind11::handle owner) {
-  const std::vector<pybind11::ssize_t> shape = {static_cast<pybind11::ssize_t>(v.size()), 3};
-  if (v.empty()) return markReadOnly(pybind11::array_t<double>(shape));
-  const std::vector<pybind11::ssize_t> strides = {sizeof(Vec3), sizeof(double)};
-  return markReadOnly(pybind11::array_t<double>(shape, strides, &v.front().x, owner));
-}
-
-// (N,) of T.
-template <typename T>
-pybind11::array scalarView(const std::vector<T>& v, pybind11::handle owner) {
-  const std::vector<pybind11::ssize_t> shape = {static_cast<pybind11::ssize_t>(v.size())};
-  if (v.empty()) return markReadOnly(pybind11::array_t<T>(shape));
-  return markReadOnly(pybind11::array_t<T>(shape, {sizeof(T)}, v.data(), owner));
-}
-
-// A view of a declared column of any value type: (N, 3) float64 for Vec3, else (N,).
-template <typename T>
-pybind11::array columnView(const std::vector<T>& v, pybind11::handle owner) {
-  if constexpr (std::is_same_v<T, Vec3>) {
-    return vectorView(v, owner);
-  } else {
-    return scalarView(v, owner);
-  }
-}
-
-// A copy of a column, shaped as columnView's (for elements, which change size every step).
+// (N, 3) float64 for Vec3, else (N,) of T; pybind11 copies the data when no base is given.
 template <typename T>
 pybind11::array columnCopy(const std::vector<T>& v) {
   const auto n = static_cast<pybind11::ssize_t>(v.size());
   if constexpr (std::is_same_v<T, Vec3>) {
     return pybind11::array_t<double>({n, pybind11::ssize_t{3}}, v.empty() ? nullptr : &v[0].x);
   } else {
-    return pybind11::array_t<T>(n, v.data());
+    return pybind11::array_t<T>(n, v.empty() ? nullptr : v.data());
   }
+}
+
+// A field as the Simulation's properties return it: a read-only copy.
+template <typename T>
+pybind11::array readOnlyCopy(const std::vector<T>& v) {
+  return markReadOnly(columnCopy(v));
 }
 
 }  // namespace wake::python

@@ -1,22 +1,29 @@
 // wake.Simulation: the runner's Simulation driven from Python.
 //
-// Field properties (positions, velocities, ...) are read-only numpy views of the C++ arrays, not
-// copies. Each view keeps the Simulation object alive, so `del sim` never frees memory under a
-// live view. A step may reallocate or re-order the arrays (Z-order re-sorting every
-// resort_interval steps), so a view read before step(), run_for() or write() must not be used
-// after it: read the property again. `generation` counts the calls that may have invalidated
-// views.
+// Field properties (positions, velocities, ...) are read-only numpy copies of the C++ arrays:
+// a step may reallocate or re-order those (the Z-order re-sort every resort_interval steps), so
+// a view into them would dangle, and a copy stays valid and unchanged. Every call that reads or
+// changes the state holds the Simulation's guard: step(), run_for() and write() run with the
+// GIL released, and two steps at once corrupt the particle arrays. After a step fails (a
+// SimulationFault, or any other error out of a step) the state is that failed step's, kept to
+// be inspected; stepping or writing it again is refused.
 #include <omp.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <future>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -29,6 +36,7 @@
 #include "runner/scene_config.h"
 #include "runner/simulation.h"
 #include "sph/energy_budget.h"
+#include "sph/time_step_control.h"
 #include "surface/csf_surface_tension.h"
 #include "turbulence/micropolar.h"
 #include "variants/variant_registry.h"
@@ -60,24 +68,92 @@ SceneConfig sceneFrom(const py::object& scene) {
   return loadSceneFile(pathString(scene, "scene"));
 }
 
+// Runs work(stop) on a worker thread while this thread checks for Python signals between waits
+// of 20 ms, holding the GIL only for the check. Python runs signal handlers in the main thread
+// only, and a loop that has released the GIL never gets there: so a handler that raises
+// (Ctrl-C's KeyboardInterrupt) sets `stop`, which the work polls, and once the work has
+// returned or thrown the Python error goes on in its place.
+template <class Work>
+auto runInterruptible(Work&& work) {
+  std::atomic<bool> stop{false};
+  auto done = std::async(std::launch::async, [&] { return work(stop); });
+  bool interrupted = false;
+  for (;;) {
+    {
+      py::gil_scoped_release release;
+      if (done.wait_for(std::chrono::milliseconds(20)) == std::future_status::ready) break;
+    }
+    if (!interrupted && PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      stop = true;
+    }
+  }
+  if (interrupted) {
+    try {
+      done.get();
+    } catch (...) {
+      // The work stopped because it was asked to (StartInterrupted); the signal is the news.
+    }
+    throw py::error_already_set();
+  }
+  return done.get();
+}
+
+// Holds a Simulation's mutex for one call. It waits with the GIL released: the holder may need
+// the GIL to finish (its signal checks). A second call from the thread that holds it (a signal
+// handler run by the holder's signal check) would wait for itself, so it is refused.
+class CallGuard {
+ public:
+  CallGuard(std::mutex& mutex, std::atomic<std::thread::id>& owner) : mutex_(mutex), owner_(owner) {
+    if (owner_.load() == std::this_thread::get_id())
+      throw std::runtime_error(
+          "this Simulation is already in a call on this thread (a signal handler or callback run "
+          "inside step(), run_for() or write()); use it after that call returns");
+    if (!mutex_.try_lock()) {
+      py::gil_scoped_release release;
+      mutex_.lock();
+    }
+    owner_ = std::this_thread::get_id();
+  }
+  ~CallGuard() {
+    owner_ = std::thread::id();
+    mutex_.unlock();
+  }
+  CallGuard(const CallGuard&) = delete;
+  CallGuard& operator=(const CallGuard&) = delete;
+
+ private:
+  std::mutex& mutex_;
+  std::atomic<std::thread::id>& owner_;
+};
+
 class PySimulation {
  public:
-  PySimulation(const py::object& scene, const std::optional<std::string>& variant, int threads)
-      : requested_threads_(threads) {
-    if (threads < 0) throw py::value_error("threads must be >= 0, got " + std::to_string(threads));
+  PySimulation(const py::object& scene, const std::optional<std::string>& variant,
+               std::int64_t threads)
+      : requested_threads_(checkedThreads(threads)) {
     SceneConfig config = sceneFrom(scene);
     const std::string name = variant.value_or(config.default_variant);
     const std::string origin = config.file;
     try {
-      sim_.emplace(std::move(config), name, makeDefaultRegistry(), threads);
+      // The start settling (time.relaxation_time) can take minutes: Ctrl-C stops it.
+      runInterruptible([&](const std::atomic<bool>& stop) {
+        sim_.emplace(std::move(config), name, makeDefaultRegistry(), requested_threads_, true,
+                     &stop);
+      });
     } catch (const std::invalid_argument& e) {
       throw py::value_error(origin + ": " + e.what());  // as wake-run reports it
     }
   }
 
+  // Every call that reads or changes the state holds this for its whole duration.
+  CallGuard guard() const { return CallGuard(mutex_, owner_); }
+
   // Runs n steps with the GIL released; checks for Ctrl-C between steps. Returns steps taken.
   std::int64_t step(std::int64_t n) {
+    const CallGuard held = guard();
     if (n < 0) throw py::value_error("n must be >= 0, got " + std::to_string(n));
+    refuseAfterFailure();
     ++generation_;
     for (std::int64_t k = 0; k < n; ++k) {
       stepOnce();
@@ -88,7 +164,10 @@ class PySimulation {
 
   // Steps until simulated time has advanced by `seconds` (same 1e-9 s slack as wake-run).
   std::int64_t runFor(double seconds) {
-    if (!(seconds >= 0)) throw py::value_error("seconds must be >= 0");
+    const CallGuard held = guard();
+    if (!(seconds >= 0 && seconds < INFINITY))
+      throw py::value_error("seconds must be finite and >= 0, got " + std::to_string(seconds));
+    refuseAfterFailure();
     ++generation_;
     const double end = sim_->state().time + seconds;
     std::int64_t steps = 0;
@@ -101,10 +180,14 @@ class PySimulation {
   }
 
   // The wake-run loop into an HDF5 file. `time` is the end time (s of simulated time, as
-  // wake-run --time). Raises SimulationFault after closing the file if the run stopped on one.
+  // wake-run --time). Raises SimulationFault after closing the file if the run stopped on one,
+  // KeyboardInterrupt after closing it on Ctrl-C (status `interrupted`, the current state as the
+  // last frame, as wake-run on SIGINT).
   py::dict write(const py::object& path_like, std::optional<std::int64_t> steps,
                  std::optional<double> time, std::optional<double> output_interval) {
+    const CallGuard held = guard();
     const std::string path = pathString(path_like, "path");
+    refuseAfterFailure();  // before the file exists: a refused write leaves nothing behind
     RunLimits limits;
     limits.steps = steps.value_or(0);
     limits.end_time = time.value_or(sim_->scene().end_time);
@@ -113,13 +196,13 @@ class PySimulation {
     if (time && !(*time > 0)) throw py::value_error("time must be > 0");
     if (!(limits.output_interval > 0)) throw py::value_error("output_interval must be > 0");
     ++generation_;
-    RunResult r;
-    {
-      py::gil_scoped_release release;
+    const RunResult r = runInterruptible([&](const std::atomic<bool>& stop) {
       applyThreads();
       Hdf5Output out(path, *sim_, commandLine(path, limits));
-      r = runSimulation(*sim_, out, limits, nullptr);
-    }
+      RunResult result = runSimulation(*sim_, out, limits, &stop);
+      if (result.status == RunStatus::kFault) failure_ = result.message;
+      return result;
+    });
     if (r.status == RunStatus::kFault) throw SimulationFault(r.message, sim_->state().step, 0);
     py::dict d;
     d["status"] = statusName(r.status);
@@ -130,6 +213,7 @@ class PySimulation {
   }
 
   py::dict lastTimings() const {
+    const CallGuard held = guard();
     const StepTimes& t = sim_->lastTimes();
     py::dict d;
     for (std::size_t c = 0; c < kTimingColumnCount; ++c)
@@ -139,6 +223,7 @@ class PySimulation {
   }
 
   std::vector<std::string> stageNames() const {
+    const CallGuard held = guard();
     std::vector<std::string> names;
     for (const Stage& s : sim_->pipeline().stages()) names.push_back(s.name);
     return names;
@@ -146,16 +231,37 @@ class PySimulation {
 
   const Simulation& sim() const { return *sim_; }
   std::uint64_t generation() const { return generation_; }
+  // Why the state stopped being steppable, or none.
+  const std::optional<std::string>& failure() const { return failure_; }
 
  private:
   void stepOnce() {
     py::gil_scoped_release release;
     applyThreads();
-    sim_->step();
+    try {
+      sim_->step();
+    } catch (const std::exception& e) {
+      // A step that threw left its partial or faulty values in the state.
+      failure_ = e.what();
+      throw;
+    }
+  }
+
+  // A failed step's state is no starting point: a further step would run on from values the
+  // fault check rejected (or from a half-done step).
+  void refuseAfterFailure() const {
+    if (!failure_) return;
+    const std::int64_t step = sim_->state().step;
+    throw SimulationFault("this Simulation stopped at step " + std::to_string(step) +
+                              " and holds that failed step's state, kept for inspection, not "
+                              "for stepping or writing on; build a new Simulation to run "
+                              "again. The failure: " +
+                              *failure_,
+                          step, 0);
   }
 
   // omp_set_num_threads acts on the calling thread; Python may step from another thread than
-  // the one that built the simulation.
+  // the one that built the simulation, and write() runs on a worker thread.
   void applyThreads() const {
     if (requested_threads_ > 0) omp_set_num_threads(requested_threads_);
   }
@@ -170,10 +276,17 @@ class PySimulation {
   int requested_threads_;
   std::optional<Simulation> sim_;
   std::uint64_t generation_ = 0;
+  std::optional<std::string> failure_;
+  mutable std::mutex mutex_;
+  mutable std::atomic<std::thread::id> owner_;
 };
 
+const PySimulation& simOf(const py::object& self) {
+  return self.cast<const PySimulation&>();
+}
+
 const SimulationState& stateOf(const py::object& self) {
-  return self.cast<const PySimulation&>().sim().state();
+  return simOf(self).sim().state();
 }
 
 // The per-frame columns of an element group as a dict of numpy copies.
@@ -186,10 +299,10 @@ py::dict frameColumns(const std::vector<NamedColumn>& columns) {
   return out;
 }
 
-// A declared liquid field as a view, or (N, 3) zeros (a copy) when the variant has no such stage.
+// A declared liquid field, or (N, 3) zeros when the variant has no such stage.
 py::array attachedOrZeros(const py::object& s, const ParticleField<Vec3>& key) {
   const LiquidParticles& f = stateOf(s).liquid;
-  if (const std::vector<Vec3>* v = f.find(key)) return vectorView(*v, s);
+  if (const std::vector<Vec3>* v = f.find(key)) return readOnlyCopy(*v);
   py::array_t<double> zeros({static_cast<py::ssize_t>(f.size()), py::ssize_t{3}});
   std::fill(zeros.mutable_data(), zeros.mutable_data() + zeros.size(), 0.0);
   return markReadOnly(zeros);
@@ -197,65 +310,149 @@ py::array attachedOrZeros(const py::object& s, const ParticleField<Vec3>& key) {
 
 }  // namespace
 
+int checkedThreads(std::int64_t threads) {
+  if (threads < 0 || threads > kMaxThreads)
+    throw py::value_error("threads must be 0 (OpenMP's default) or in [1, " +
+                          std::to_string(kMaxThreads) + "], got " + std::to_string(threads));
+  return static_cast<int>(threads);
+}
+
 void bindSimulation(py::module_& m) {
   py::class_<PySimulation> c(m, "Simulation", R"(One scene run with one solver variant.
 
 scene: a scene file path (str or os.PathLike) or a dict of the scene file's JSON.
 variant: a name from wake.variants(); None takes the scene's "variant" (default wcsph).
-threads: OpenMP threads (> 0), or 0 for OpenMP's default.
+threads: OpenMP threads in [1, 1024], or 0 for OpenMP's default.
 
-Field properties are read-only numpy views of the C++ arrays (no copy) that keep the
-simulation alive. step(), run_for() and write() may reallocate or re-order the arrays:
-read the property again afterwards; a view taken before must not be used.)");
-  c.def(py::init<const py::object&, const std::optional<std::string>&, int>(), py::arg("scene"),
-        py::arg("variant") = py::none(), py::arg("threads") = 0);
-  c.def("step", &PySimulation::step, py::arg("n") = 1,
-        "Runs n steps (GIL released). Returns n. Invalidates field views.");
+Field properties (positions, velocities, density, field(name), boundary_*, ...) return
+read-only numpy COPIES, not views: a step may reallocate or re-order the C++ arrays (the
+Z-order re-sort every resort_interval steps), and a copy taken before it stays readable and
+holds the values of when it was read. Read the property again for the new values. No
+zero-copy view is offered.
+
+Threads: calls on one Simulation are serialised (a per-Simulation lock held for the whole
+call; step(), run_for() and write() release the GIL while they step), so two Python threads
+stepping one Simulation take turns. A call from inside a running call on the same thread (a
+signal handler) raises RuntimeError.
+
+Faults: a step that raises (SimulationFault, or any other error) leaves the state as that
+failed step computed it, for inspection (fields, energy(), step_count); `failure` says why,
+and step(), run_for() and write() then raise SimulationFault saying so.
+
+Ctrl-C: step() and run_for() check for signals between steps; write() and the start settling
+(time.relaxation_time) run on a worker thread and stop within about one step of a signal whose
+handler raises, write() closing its file first (status `interrupted`, its frames readable),
+then raise the KeyboardInterrupt.)");
+  c.def(py::init<const py::object&, const std::optional<std::string>&, std::int64_t>(),
+        py::arg("scene"), py::arg("variant") = py::none(), py::arg("threads") = 0);
+  c.def("step", &PySimulation::step, py::arg("n") = 1, "Runs n steps (GIL released). Returns n.");
   c.def("run_for", &PySimulation::runFor, py::arg("seconds"),
         "Steps until simulated time has advanced by `seconds`. Returns the steps taken.");
   c.def("write", &PySimulation::write, py::arg("path"), py::arg("steps") = py::none(),
         py::arg("time") = py::none(), py::arg("output_interval") = py::none(),
         "Runs wake-run's loop into the HDF5 file `path` (same layout). `steps` stops after "
         "that many steps; else `time` (end time, s; default the scene's end_time). Returns a "
-        "dict status/message/steps/frames; raises SimulationFault on a fault.");
+        "dict status/message/steps/frames; raises SimulationFault on a fault, KeyboardInterrupt "
+        "on Ctrl-C (after closing the file: status interrupted, the current state as its last "
+        "frame).");
   c.def("last_timings", &PySimulation::lastTimings,
         "Wall-clock ms of the last step per Table 1 column, and 'total'.");
   c.def("stage_names", &PySimulation::stageNames, "The pipeline's stage names, in order.");
 
-  c.def_property_readonly("time", [](const PySimulation& s) { return s.sim().state().time; });
-  c.def_property_readonly("step_count", [](const PySimulation& s) { return s.sim().state().step; });
-  c.def_property_readonly("dt", [](const PySimulation& s) { return s.sim().state().dt; });
-  c.def_property_readonly("liquid_count",
-                          [](const PySimulation& s) { return s.sim().state().liquid.size(); });
-  c.def_property_readonly("boundary_count",
-                          [](const PySimulation& s) { return s.sim().state().boundary.size(); });
-  c.def_property_readonly("variant", [](const PySimulation& s) { return s.sim().variant(); });
-  c.def_property_readonly("threads", [](const PySimulation& s) { return s.sim().threads(); });
-  c.def_property_readonly("scene_name", [](const PySimulation& s) { return s.sim().scene().name; });
+  c.def_property_readonly("time", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().state().time;
+  });
+  c.def_property_readonly("step_count", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().state().step;
+  });
+  c.def_property_readonly("dt", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().state().dt;
+  });
+  c.def_property_readonly("liquid_count", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().state().liquid.size();
+  });
+  c.def_property_readonly("boundary_count", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().state().boundary.size();
+  });
+  c.def_property_readonly("variant", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().variant();
+  });
+  c.def_property_readonly("threads", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().threads();
+  });
+  c.def_property_readonly("scene_name", [](const PySimulation& s) {
+    const CallGuard held = s.guard();
+    return s.sim().scene().name;
+  });
   c.def_property_readonly(
-      "scene_json", [](const PySimulation& s) { return s.sim().scene().resolved.dump(); },
+      "scene_json",
+      [](const PySimulation& s) {
+        const CallGuard held = s.guard();
+        return s.sim().scene().resolved.dump();
+      },
       "Every scene value used, defaults included, as a JSON string.");
-  c.def_property_readonly("generation", &PySimulation::generation,
-                          "Counts the calls that may have invalidated field views.");
+  c.def_property_readonly(
+      "generation",
+      [](const PySimulation& s) {
+        const CallGuard held = s.guard();
+        return s.generation();
+      },
+      "Counts the calls that changed (or may have changed) the state: step(), run_for(), write().");
+  c.def_property_readonly(
+      "failure",
+      [](const PySimulation& s) {
+        const CallGuard held = s.guard();
+        return s.failure();
+      },
+      "None, or why the last step failed (the SimulationFault's message): the state is then "
+      "that failed step's, and step(), run_for() and write() are refused.");
 
   c.def_property_readonly(
-      "positions", [](const py::object& s) { return vectorView(stateOf(s).liquid.position, s); },
+      "positions",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).liquid.position);
+      },
       "(N, 3) float64, m");
   c.def_property_readonly(
-      "velocities", [](const py::object& s) { return vectorView(stateOf(s).liquid.velocity, s); },
+      "velocities",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).liquid.velocity);
+      },
       "(N, 3) float64, m/s");
   c.def_property_readonly(
-      "density", [](const py::object& s) { return scalarView(stateOf(s).liquid.density, s); },
+      "density",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).liquid.density);
+      },
       "(N,) float64, kg/m^3");
   c.def_property_readonly(
-      "pressure", [](const py::object& s) { return scalarView(stateOf(s).liquid.pressure, s); },
+      "pressure",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).liquid.pressure);
+      },
       "(N,) float64, Pa");
   c.def_property_readonly(
-      "ids", [](const py::object& s) { return scalarView(stateOf(s).liquid.id, s); },
+      "ids",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).liquid.id);
+      },
       "(N,) uint32, stable particle ids");
   c.def(
       "energy",
       [](const PySimulation& s) {
+        const CallGuard held = s.guard();
         const EnergyBudget e = energyBudget(s.sim().state());
         py::dict d;
         d["kinetic"] = e.kinetic;
@@ -272,6 +469,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def_property_readonly(
       "relaxation",
       [](const PySimulation& s) {
+        const CallGuard held = s.guard();
         const StartRelaxationReport& r = s.sim().relaxation();
         py::dict d;
         d["steps"] = r.steps;
@@ -285,32 +483,52 @@ read the property again afterwards; a view taken before must not be used.)");
       "largest of the last force evaluation: how far from rest the settled liquid is).");
   c.def_property_readonly(
       "boundary_pressure",
-      [](const py::object& s) { return scalarView(stateOf(s).boundary.pressure, s); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).boundary.pressure);
+      },
       "(B,) float64, Pa: the boundary particles' ghost pressure of the last step (0 unless "
       "fluid.boundary_pressure is ghost)");
   c.def_property_readonly(
       "boundary_positions",
-      [](const py::object& s) { return vectorView(stateOf(s).boundary.position, s); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).boundary.position);
+      },
       "(B, 3) float64, m");
   c.def_property_readonly(
       "boundary_normals",
-      [](const py::object& s) { return vectorView(stateOf(s).boundary.normal, s); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).boundary.normal);
+      },
       "(B, 3) float64, unit outward normals");
   c.def_property_readonly(
       "boundary_volume",
-      [](const py::object& s) { return scalarView(stateOf(s).boundary.volume, s); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return readOnlyCopy(stateOf(s).boundary.volume);
+      },
       "(B,) float64, m^3");
   c.def_property_readonly(
       "induced_velocities",
-      [](const py::object& s) { return attachedOrZeros(s, kInducedVelocity); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return attachedOrZeros(s, kInducedVelocity);
+      },
       "(N, 3) float64, m/s: the part of `velocities` the wake synthesis added (Eq. 9's u'); "
       "zeros for variants without wake synthesis");
   c.def_property_readonly(
-      "micro_rotations", [](const py::object& s) { return attachedOrZeros(s, kMicroRotation); },
+      "micro_rotations",
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return attachedOrZeros(s, kMicroRotation);
+      },
       "(N, 3) float64, rad/s: the micropolar variant's micro-rotation (zero for the others)");
   c.def(
       "field_names",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         std::vector<std::string> names;
         LiquidParticles::forEachColumn(stateOf(s).liquid, [&](const FieldInfo& info, const auto&) {
           names.emplace_back(info.name);
@@ -321,20 +539,22 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def(
       "field",
       [](const py::object& s, const std::string& name) {
+        const CallGuard held = simOf(s).guard();
         py::object out = py::none();
         LiquidParticles::forEachColumn(stateOf(s).liquid,
                                        [&](const FieldInfo& info, const auto& column) {
-                                         if (info.name == name) out = columnView(column, s);
+                                         if (info.name == name) out = readOnlyCopy(column);
                                        });
         if (out.is_none()) throw py::key_error("no liquid field '" + name + "'");
         return out;
       },
       py::arg("name"),
-      "A liquid field by name (field_names()) as a read-only view, one row per particle in "
+      "A liquid field by name (field_names()) as a read-only copy, one row per particle in "
       "slot order.");
   c.def(
       "step_counters",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         py::dict out;
         const SimulationState& state = stateOf(s);
         for (const StepCounter& counter : state.fields.counters())
@@ -346,6 +566,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def(
       "element_groups",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         std::vector<std::string> names;
         for (const ElementGroup& g : stateOf(s).fields.groups()) names.push_back(g.name);
         return names;
@@ -354,6 +575,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def(
       "elements",
       [](const py::object& s, const std::string& name) {
+        const CallGuard held = simOf(s).guard();
         const SimulationState& state = stateOf(s);
         const ElementGroup* g = state.fields.findGroup(name);
         if (!g) throw py::key_error("no element group '" + name + "'");
@@ -361,10 +583,10 @@ read the property again afterwards; a view taken before must not be used.)");
       },
       py::arg("name"), "Copies of an element group's per-frame columns, as a frame stores them.");
 
-  // Wake elements change size every step, so these return copies, not views.
   c.def(
       "wake_diagnostics",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         // Every wake counter (both element models) and the surface tension one, zero for a
         // variant without the stage.
         const SimulationState& state = stateOf(s);
@@ -380,6 +602,7 @@ read the property again afterwards; a view taken before must not be used.)");
   c.def(
       "wake_region",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         const Domain& r = wakeState(stateOf(s)).region;
         return py::make_tuple(py::make_tuple(r.min.x, r.min.y, r.min.z),
                               py::make_tuple(r.max.x, r.max.y, r.max.z));
@@ -388,12 +611,16 @@ read the property again afterwards; a view taken before must not be used.)");
       "variant has no wake stage or the scene no obstacle.");
   c.def(
       "filaments",
-      [](const py::object& s) { return frameColumns(filamentColumns(wakeState(stateOf(s)))); },
+      [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
+        return frameColumns(filamentColumns(wakeState(stateOf(s))));
+      },
       "Copies of the alive filaments, the output's `filaments` group: nodes (M, 3) m, "
       "segment_enabled (M,), first, count, circulation (m^2/s), core_radius (m) per filament.");
   c.def(
       "vortex_particles",
       [](const py::object& s) {
+        const CallGuard held = simOf(s).guard();
         return frameColumns(vortexParticleColumns(wakeState(stateOf(s))));
       },
       "Copies of the alive vortex particles: positions (P, 3) m, vorticity (P, 3) 1/s, "

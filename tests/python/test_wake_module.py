@@ -6,7 +6,11 @@ wake-run is $WAKE_RUN, else next to the module's build folder (<build>/experimen
 import json
 import math
 import os
+import signal
 import subprocess
+import sys
+import threading
+import time
 from pathlib import Path
 
 import h5py
@@ -89,12 +93,12 @@ def test_write_matches_command_line_layout_and_values(cli_run, tmp_path):
         np.testing.assert_array_equal(values, frame_py[name], err_msg=name)
 
 
-def test_fields_are_read_only_views_that_keep_the_simulation_alive():
+def test_fields_are_read_only_copies_that_outlive_the_simulation():
     sim = wake.Simulation(DAM_BREAK, threads=2)
     n, b = sim.liquid_count, sim.boundary_count
     pos = sim.positions
     assert pos.shape == (n, 3) and pos.dtype == np.float64
-    assert np.shares_memory(pos, sim.positions)
+    assert not np.shares_memory(pos, sim.positions)  # a copy: a step cannot pull it away
     assert not pos.flags.writeable
     with pytest.raises(ValueError):
         pos[0, 0] = 1.0
@@ -105,8 +109,7 @@ def test_fields_are_read_only_views_that_keep_the_simulation_alive():
     assert sim.boundary_volume.shape == (b,)
     copy = pos.copy()
     del sim
-    np.testing.assert_array_equal(pos, copy)  # the view's base still owns the memory
-    assert pos.base is not None
+    np.testing.assert_array_equal(pos, copy)  # the array owns its memory
 
 
 def test_step_advances_and_views_must_be_reread():
@@ -114,7 +117,7 @@ def test_step_advances_and_views_must_be_reread():
     generation = sim.generation
     assert sim.step(2) == 2
     assert sim.step_count == 2 and sim.time > 0 and sim.dt > 0
-    assert sim.generation > generation  # views read before the step are invalid now
+    assert sim.generation > generation  # the state changed: read the fields again
     timings = sim.last_timings()
     assert set(timings) == {"sph_solver", "collision_detection", "turbulent_wake_synthesis",
                             "surface_tension", "total"}
@@ -411,3 +414,164 @@ def test_output_records_the_settling(tmp_path):
             assert f.attrs["relaxation_final_max_acceleration"] == sim.relaxation["final_max_acceleration"]
             assert (f.attrs["relaxation_final_max_acceleration"] > 0) == (settle > 0)
             assert (f.attrs["relaxation_steps"] > 20) == (settle > 0)
+
+
+# The module's robustness: threads, stale arrays, non-finite input, faults and Ctrl-C.
+
+def test_two_threads_stepping_one_simulation_take_turns():
+    """Both threads step (the GIL is released during a step) and read fields; the calls are
+    serialised, so the result is the sequential run's, bit for bit. Without the lock this
+    aborted the process (double free or corruption)."""
+    sim = wake.Simulation(DAM_BREAK, threads=1)
+    errors = []
+
+    def work():
+        try:
+            for _ in range(10):
+                sim.step()
+                assert np.isfinite(sim.positions).all()
+        except Exception as error:  # noqa: BLE001 - reported by the main thread
+            errors.append(error)
+
+    workers = [threading.Thread(target=work) for _ in range(2)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert errors == []
+    assert sim.step_count == 20
+    sequential = wake.Simulation(DAM_BREAK, threads=1)
+    sequential.step(20)
+    assert sim.time == sequential.time
+    ours, theirs = sorted_by_id(sim), sorted_by_id(sequential)
+    for name in ("id", "positions", "velocities", "density"):
+        np.testing.assert_array_equal(ours[name], theirs[name], err_msg=name)
+
+
+def test_an_array_read_before_fifty_steps_is_still_readable_and_unchanged():
+    """50 steps span two Z-order re-sorts (resort_interval 20): a view into the C++ arrays would
+    point at freed or re-ordered memory (a segmentation fault); the copy keeps its values."""
+    sim = wake.Simulation(DAM_BREAK, threads=2)
+    positions, ids, density = sim.positions, sim.ids, sim.density
+    expected = positions.copy(), ids.copy(), density.copy()
+    field = sim.field("velocities")
+    sim.step(50)
+    np.testing.assert_array_equal(positions, expected[0])
+    np.testing.assert_array_equal(ids, expected[1])
+    np.testing.assert_array_equal(density, expected[2])
+    assert field.shape == (sim.liquid_count, 3) and (field == 0).all()
+    assert not np.array_equal(sim.ids, ids)  # the slots were re-ordered in between
+    assert not np.shares_memory(positions, sim.positions)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_induced_velocity_refuses_non_finite_input_naming_the_argument(bad):
+    nodes = ring(1.0, 8)
+    points = np.zeros((4, 3))
+    good = [(0, 8, 1.0, 0.1)]
+    bad_points, bad_nodes = points.copy(), nodes.copy()
+    bad_points[2, 1] = bad
+    bad_nodes[5, 0] = bad
+    with pytest.raises(ValueError, match=r"points must be finite, .* in row 2"):
+        wake.induced_velocity(bad_points, nodes, good)
+    for theta in (0.0, 0.5):  # the tree spread one NaN node to every point
+        with pytest.raises(ValueError, match=r"nodes must be finite, .* in row 5"):
+            wake.induced_velocity(points, bad_nodes, good, opening_angle=theta)
+    with pytest.raises(ValueError, match=r"filaments\[0\] circulation must be finite"):
+        wake.induced_velocity(points, nodes, [(0, 8, bad, 0.1)])
+    with pytest.raises(ValueError, match=r"filaments\[1\] core_radius must be finite and > 0"):
+        wake.induced_velocity(points, nodes, [(0, 4, 1.0, 0.1), (4, 4, 1.0, bad)])
+
+
+def test_induced_velocity_refuses_fractional_flags_and_thread_counts_out_of_range():
+    nodes = ring(1.0, 8)
+    points = np.array([[0.0, 0.0, 0.5]])
+    fil = [(0, 8, 1.0, 0.1)]
+    flags = np.ones(8)
+    flags[3] = 0.5  # was truncated to 0: segment 3 silently off
+    with pytest.raises(ValueError, match=r"segment_enabled must hold 0 or 1.*got 0\.5.* at index 3"):
+        wake.induced_velocity(points, nodes, fil, segment_enabled=flags)
+    as_bool = wake.induced_velocity(points, nodes, fil, segment_enabled=np.ones(8, dtype=bool))
+    np.testing.assert_array_equal(as_bool, wake.induced_velocity(points, nodes, fil))
+    for threads in (-1, 1025, 2**40):
+        with pytest.raises(ValueError, match=r"threads must be 0 .* or in \[1, 1024\], got"):
+            wake.induced_velocity(points, nodes, fil, threads=threads)
+        with pytest.raises(ValueError, match=r"threads must be 0 .* or in \[1, 1024\], got"):
+            wake.Simulation(DAM_BREAK, threads=threads)
+    assert wake.induced_velocity(points, nodes, fil, threads=1).shape == (1, 3)
+
+
+def test_a_faulted_simulation_refuses_further_steps_and_writes(tmp_path):
+    """The state after a SimulationFault is the faulting step's (kept for inspection); stepping
+    on from it advanced a state the fault check had rejected."""
+    scene = json.loads(DAM_BREAK.read_text())
+    scene["faults"] = {"max_speed": 1e-6}  # gravity exceeds it in the first step
+    sim = wake.Simulation(scene)
+    assert sim.failure is None
+    with pytest.raises(wake.SimulationFault, match="speed"):
+        sim.step()
+    faulted = sim.step_count, sim.time, sim.positions
+    assert faulted[0] == 1 and "speed" in sim.failure
+    refusal = r"stopped at step 1 and holds that failed step's state"
+    with pytest.raises(wake.SimulationFault, match=refusal):
+        sim.step()
+    with pytest.raises(wake.SimulationFault, match=refusal):
+        sim.run_for(0.01)
+    with pytest.raises(wake.SimulationFault, match=refusal):
+        sim.write(tmp_path / "after_fault.h5", steps=5)
+    assert not (tmp_path / "after_fault.h5").exists()
+    assert (sim.step_count, sim.time) == faulted[:2]
+    np.testing.assert_array_equal(sim.positions, faulted[2])  # still readable, unchanged
+
+    other = wake.Simulation(scene)
+    with pytest.raises(wake.SimulationFault):
+        other.write(tmp_path / "fault.h5", steps=5)
+    with pytest.raises(wake.SimulationFault, match=refusal):
+        other.step()
+
+
+def _interrupted_python(code, *args, wait_for_line, delay=1.5):
+    """Runs `code` in a Python subprocess, sends SIGINT `delay` s after it printed
+    `wait_for_line`; returns (return code, stderr, seconds from the signal to the exit)."""
+    prelude = ("import sys; sys.path.insert(0, sys.argv[1]); "
+               "from experiments.wake_module import load_wake; wake = load_wake(sys.argv[2]); ")
+    proc = subprocess.Popen(
+        [sys.executable, "-c", prelude + code, str(REPO), str(MODULE_DIR), *map(str, args)],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=REPO)
+    try:
+        assert proc.stdout.readline().strip() == wait_for_line
+        time.sleep(delay)
+        proc.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+        _, err = proc.communicate(timeout=60)
+        return proc.returncode, err, time.monotonic() - sent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_ctrl_c_stops_a_long_write_with_the_file_closed_and_readable(tmp_path):
+    out = tmp_path / "long.h5"
+    code = ("sim = wake.Simulation(sys.argv[3], threads=1); print('writing', flush=True); "
+            "sim.write(sys.argv[4], steps=10**9, output_interval=0.002)")
+    rc, err, seconds = _interrupted_python(code, DAM_BREAK, out, wait_for_line="writing")
+    assert rc != 0 and "KeyboardInterrupt" in err, err
+    assert seconds < 10
+    with h5py.File(out, "r") as f:
+        assert f.attrs["status"] == "interrupted"
+        frames = f["frames"]
+        assert len(frames) >= 2
+        for name in frames:
+            assert np.isfinite(frames[name]["positions"][()]).all()
+
+
+def test_ctrl_c_stops_the_start_settling():
+    """time.relaxation_time of 30 s settles for minutes before the constructor returns."""
+    doc = json.loads((SCENES / "hydrostatic_quick.json").read_text())
+    doc["time"]["relaxation_time"] = 30.0
+    code = ("import json; print('building', flush=True); "
+            "wake.Simulation(json.loads(sys.argv[3]), threads=1)")
+    rc, err, seconds = _interrupted_python(code, json.dumps(doc), wait_for_line="building")
+    assert rc != 0 and "KeyboardInterrupt" in err, err
+    assert seconds < 10
