@@ -24,10 +24,13 @@ def _call(args):
 
 
 def default_jobs(count: int) -> int:
-    """Processes to use for `count` runs: the cores this process may use, at most 2 (the machine
-    the main job targets), at most one per run."""
+    """Processes to use for `count` runs: at most 2 (the machine the main job targets), one per
+    run, and a second only while the cores are not already busy (1-minute load average below the
+    usable cores minus one): on the 2-core machine with a simulation beside it, two workers took
+    longer than one (bunny_quick: 11.8 s against 10.6 s)."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
-    return max(1, min(2, cores, count))
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else 0.0
+    return max(1, min(2, cores, count, int(cores - load) + 1))
 
 
 def map_runs(fn, items: dict, jobs: int | None = None, label: str = "analysis") -> dict:

@@ -20,7 +20,8 @@ inside that frame's wake formation region Cv (the runner writes it for every var
 The table averages the frames of the second half of each run (the first half is the wake
 forming); the figure shows every frame. Each run's frames are read once, for the metrics of the
 sampled frames and the near-wake probes together; the runs are analysed on up to two processes
-(--jobs), with a progress line on stderr (which run is at which frame) when it is a terminal.
+(--jobs; two only while a core is free), with a progress line on stderr (which run is at which
+frame) when it is a terminal.
 
     /usr/bin/python3 -m analysis.wake_summary RESULTS_DIR --scene cylinder_static_quick \\
         --out RESULTS_DIR/wake_summary_cylinder_static_quick
@@ -223,7 +224,7 @@ def main(argv=None):
     ap.add_argument("--scene", required=True)
     ap.add_argument("--out", type=Path, required=True, help="prefix of the .md/.csv/.tex/.png files")
     ap.add_argument("--jobs", type=int, default=None,
-                    help="runs analysed at once (default: the usable cores, at most 2)")
+                    help="runs analysed at once (default: 2 where a core is free, else 1)")
     a = ap.parse_args(argv)
     print(summarise(a.results, a.scene, a.out, a.jobs))
 

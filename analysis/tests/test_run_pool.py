@@ -45,3 +45,13 @@ def test_results_come_back_in_the_input_order(jobs, capsys):
     items = {f"run{k}": k for k in range(5)}
     assert map_runs(_square, items, jobs, label="test") == {f"run{k}": k * k for k in range(5)}
     assert capsys.readouterr().err.count("done") == 5
+
+
+def test_a_second_process_only_while_a_core_is_free(monkeypatch):
+    from analysis import run_pool
+
+    monkeypatch.setattr(run_pool.os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
+    monkeypatch.setattr(run_pool.os, "getloadavg", lambda: (0.3, 0.0, 0.0))
+    assert run_pool.default_jobs(8) == 2 and run_pool.default_jobs(1) == 1
+    monkeypatch.setattr(run_pool.os, "getloadavg", lambda: (4.5, 0.0, 0.0))
+    assert run_pool.default_jobs(8) == 1
