@@ -58,8 +58,8 @@ ShedVortex shedVortexAt(const SimulationState& state, const SeparationResult& se
   ShedVortex vortex = paperShedVortex(separation.reynolds[s], n,
                                       state.liquid.velocity[j] - state.boundary.velocity[s], d, wv,
                                       state.boundary.volume[s], w.core_radius, w.paper_scale);
-  // Eq. 7 gives 1.6e4-6e8 (m^4/s) on the quick cylinder, a core spinning at up to 1e8 m/s: the
-  // weakly compressible liquid (c = 40 m/s) cannot carry it, so the core speed is limited
+  // Eq. 7 gives 930 to 8.6e12 (m^4/s) on the quick cylinder, cores spinning at up to 3e12 m/s:
+  // the weakly compressible liquid (c = 40 m/s) cannot carry it, so the core speed is limited
   // (a deviation from the paper; paper_core_speed 0 keeps Eq. 7 as printed).
   if (w.paper_core_speed > 0.0)
     vortex.circulation =

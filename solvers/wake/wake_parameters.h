@@ -108,8 +108,8 @@ struct WakeParameters {
   double paper_scale = 1.0;
   // kPaper: Gamma = min(Eq. 7, 4 pi delta paper_core_speed |v0|), the limit being the
   // circulation whose core (a straight Rosenhead-Moore line's peak, Gamma / (4 pi delta)) turns
-  // at paper_core_speed |v0|. A deviation from the paper: as printed, Eq. 7 gives 1.6e4-6e8
-  // m^4/s on the quick cylinder and the first event sends the liquid past c. 0.1 is the
+  // at paper_core_speed |v0|. A deviation from the paper: as printed, Eq. 7 gives 930 to
+  // 8.6e12 m^4/s on the quick cylinder and the first event sends the liquid past c. 0.1 is the
   // largest of 1, 0.5, 0.25, 0.1 at which the liquid stays below c / 4 (density error about
   // Mach^2, 6 %) on the quick cylinder (16 s) and the paper one (measured to 5 s): at 0.25 the
   // paper cylinder's reaches 13 m/s, at 0.5 the quick one's 11.7 m/s, at 1 a splash leaves the
