@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The default experiment, small enough for a laptop: the quick versions of the paper's three
 # scenes (static cylinder, bunny, moving cylinder) with every registered variant on 2 threads,
-# the static cylinder for 16 simulated seconds (its wake sheds every 3.3 s: the near-wake
-# statistics need two periods after the first 30 %), the other two for 2 s; then the timing
+# the static cylinder for 24 simulated seconds (its street sheds every 3.2 s at St 0.21: a Strouhal
+# number is given only over five periods after the first 30 %), the other two for 2 s; then the timing
 # tables (Table 1 beside the paper's, all runs) and figures (Figures 4-7 and their near-wake
 # close-ups, wake metrics per variant, step times, last frames) in results/default/.
 set -euo pipefail
@@ -12,7 +12,7 @@ build=$(realpath -ms "${WAKE_BUILD_DIR:-$root/build}")
 out=$(realpath -ms "${WAKE_RESULTS_DIR:-$root/results/default}")
 threads=${WAKE_THREADS:-2}
 sim_time=${WAKE_DEFAULT_TIME:-2}
-cylinder_time=${WAKE_CYLINDER_TIME:-16}
+cylinder_time=${WAKE_CYLINDER_TIME:-24}
 bash "$root/scripts/setup.sh"
 # The main job runs wake-run only: the tests, benchmarks and the Python module are not built.
 WAKE_BUILD_DIR="$build" WAKE_BUILD_TARGETS=wake-run bash "$root/scripts/build.sh"
@@ -35,10 +35,11 @@ if [[ ! -f "$sections" ]]; then
     --time "$cylinder_time" --threads "$threads" \
     --out "$sections" --quiet
 fi
-# The paper's method as printed ("paper, literal"): the section loops with Eqs. 6-7's
-# circulation at scale 1, whose core speed is limited to 0.1 |v0| (wake.paper_core_speed; as
-# printed, Eq. 7 stops the run at the first event: docs/method_choices.md), in the same Cv.
-literal="$out/cylinder_static_quick_filament_paper_literal.h5"
+# The paper's method as printed but for one labelled deviation ("paper, capped"): the section
+# loops with Eqs. 6-7's circulation at scale 1, each filament's limited to a core speed of
+# 0.1 |v0| (wake.paper_core_speed; with 0, the paper literally, Eq. 7 stops the run at the first
+# event: docs/method_choices.md), in the same Cv.
+literal="$out/cylinder_static_quick_filament_paper_capped.h5"
 if [[ ! -f "$literal" ]]; then
   "$build/experiments/runner/wake-run" "$root/experiments/scenes/cylinder_static_quick.json" \
     --variant filament --set wake.emission=sections --set wake.circulation=paper \

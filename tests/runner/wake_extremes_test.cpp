@@ -143,7 +143,9 @@ TEST(WakeExtremes, VanishingCoreRadiusRunsOrStopsCleanly) {
 // induced velocity exceeds the speed of sound and the fault check stops the run.
 TEST(WakeExtremes, LiteralPaperCirculationStopsWithASpeedBlowUp) {
   Simulation sim(
-      parseScene(cylinderWith({{"circulation", "paper"}, {"paper_scale", 1.0}}), "x.json"),
+      parseScene(
+          cylinderWith({{"circulation", "paper"}, {"paper_scale", 1.0}, {"paper_core_speed", 0.0}}),
+          "x.json"),
       "filament", makeDefaultRegistry(), 2);
   const Outcome o = run(sim, 400);
   ASSERT_TRUE(o.stopped) << "ran " << o.steps << " steps";
