@@ -21,6 +21,7 @@ import numpy as np
 
 from analysis.near_wake import PART_LABELS, PARTS, centreline_spectrum, collect, probe_stats
 from analysis.near_wake import summary
+from analysis.street_detector import detect
 
 TABLE_STATS = (("v_rms_2", "v'rms/U x/D=2"), ("v_rms_5", "v'rms/U x/D=5"), ("u_rms_2", "u'rms/U x/D=2"),
                ("deficit_2", "deficit x/D=2"))
@@ -42,6 +43,17 @@ def _st(s) -> str:
     if math.isfinite(s["strouhal"]):
         return f"{s['strouhal']:.3f}"
     return f"- ({s['strouhal_note']})"
+
+
+def street_gated(nw, s: dict) -> dict:
+    """The summary `s` of one velocity part with its St withheld (NaN, the reason in
+    strouhal_note) where that part sheds no street by analysis/street_detector.py: a spectral
+    peak of particle noise is no Strouhal number, however many periods the record holds."""
+    if math.isfinite(s["strouhal"]):
+        d = detect(nw, s["part"])
+        if not d["sheds"]:
+            s = dict(s, strouhal=math.nan, strouhal_note=f"no street: {d['reason']}")
+    return s
 
 
 def headline_headers():
@@ -119,7 +131,7 @@ def near_wake_report(runs: dict, out, skip: float = 0.3, wakes: dict | None = No
                 nw = None
         if nw is None:
             continue
-        sums = {p: summary(nw, p) for p in PARTS}
+        sums = {p: street_gated(nw, summary(nw, p)) for p in PARTS}
         md_row, csv_row = headline_rows(variant, sums)
         table.append(md_row)
         table_csv.append(csv_row)

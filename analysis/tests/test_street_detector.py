@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from analysis import street_detector
 from analysis.near_wake_probes import PROBE_X_OVER_D, PROBE_Y_OVER_D, Body, NearWake, ProbeSeries
@@ -66,3 +67,16 @@ def test_a_weak_oscillation_is_rejected():
 def test_fewer_than_five_periods_are_rejected():
     d = street_detector.detect(wake(0.3 * U, F, 0.02 * U, seconds=12.0))
     assert not d["sheds"] and "periods" in d["reason"], d
+
+
+def test_the_report_withholds_the_st_of_a_run_without_a_street():
+    from analysis.near_wake import summary
+    from analysis.near_wake_report import street_gated
+
+    noise = wake(0.0, F, 0.2 * U)
+    s = summary(noise, "total")
+    assert math.isfinite(s["strouhal"])  # the spectrum has a highest peak, as noise does
+    gated = street_gated(noise, s)
+    assert math.isnan(gated["strouhal"]) and gated["strouhal_note"].startswith("no street")
+    street = wake(0.3 * U, F, 0.02 * U)
+    assert street_gated(street, summary(street, "total"))["strouhal"] == pytest.approx(0.21, abs=0.01)
