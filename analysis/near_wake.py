@@ -47,6 +47,22 @@ from analysis.spectra import peak_frequency, spectral_peak, spectrum, summed_spe
 MIN_PERIODS = 5.0  # periods of the detected frequency a record needs for its St to be given
 
 
+def collected(runs: dict, skip: float = 0.3, wakes: dict | None = None):
+    """(variant, path, NearWake) for each run {variant: HDF5 path} with an obstacle, in order;
+    wakes {variant: NearWake or None}, if given, are the samples already collected (None: no
+    obstacle)."""
+    for variant, path in runs.items():
+        if wakes is not None:
+            nw = wakes.get(variant)
+        else:
+            try:
+                nw = collect(path, skip)
+            except SystemExit:
+                nw = None
+        if nw is not None:
+            yield variant, path, nw
+
+
 def experimental_strouhal(reynolds: float):
     """(low, high) band of the circular cylinder's Strouhal number at `reynolds`, or None where
     no periodic shedding is expected (Re < 47). Sources in the module's docstring."""

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.near_wake import PART_LABELS, PARTS, centreline_spectrum, collect, probe_stats
+from analysis.near_wake import PART_LABELS, PARTS, centreline_spectrum, collected, probe_stats
 from analysis.near_wake import summary
 from analysis.street_detector import detect
 
@@ -121,16 +121,7 @@ def near_wake_report(runs: dict, out, skip: float = 0.3, wakes: dict | None = No
     out = Path(out)
     heads, csv_heads = headline_headers(), headline_csv_headers()
     table, table_csv, flow_md, flow_csv, profile, curves = [], [], [], [], [], {}
-    for variant, path in runs.items():
-        if wakes is not None:
-            nw = wakes.get(variant)
-        else:
-            try:
-                nw = collect(path, skip)
-            except SystemExit:
-                nw = None
-        if nw is None:
-            continue
+    for variant, _, nw in collected(runs, skip, wakes):
         sums = {p: street_gated(nw, summary(nw, p)) for p in PARTS}
         md_row, csv_row = headline_rows(variant, sums)
         table.append(md_row)

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from analysis.near_wake import collect, probe_stats, surface_stats
+from analysis.near_wake import collected, probe_stats, surface_stats
 from analysis.street_detector import detect
 from analysis.table_writer import write_tables
 from analysis.wake_results import median_stage_ms, read_run
@@ -86,16 +86,7 @@ def collect_entries(runs: dict, skip: float = 0.3, wakes: dict | None = None, co
     obstacle are left out. wakes {variant: NearWake or None} and costs {variant: ms}, if given,
     are the runs' near-wake samples and step costs already at hand (analysis/wake_summary.py)."""
     entries = {}
-    for variant, path in runs.items():
-        if wakes is not None:
-            nw = wakes.get(variant)
-        else:
-            try:
-                nw = collect(path, skip)
-            except SystemExit:
-                nw = None
-        if nw is None:
-            continue
+    for variant, path, nw in collected(runs, skip, wakes):
         if costs is not None and variant in costs:
             cost = costs[variant]
         else:
