@@ -15,6 +15,17 @@ import numpy as np
 from analysis.batch_means import interval
 
 
+# Measured centreline mean flow behind a circular cylinder at Re 3,900, for the report beside the
+# runs: (label, closure point x/D from the centre = 0.5 + L_r/D with L_r measured from the rear
+# surface as the sources give it, min u/U). Lourenco & Shih 1993 (PIV), as compiled by
+# Kravchenko & Moin 2000 (Phys. Fluids 12, 403-417): L_r/D 1.18 +- 0.05, U_min -0.24 +- 0.1;
+# Parnaudeau, Carlier, Heitz & Lamballais 2008 (Phys. Fluids 20, 085101), PIV: L_r/D 1.51,
+# U_min -0.34. The scenes' nominal Re differs (1,500 on the quick cylinder): a band to place a
+# run in, as the ranking's PIV is.
+MEASURED = (("measured: Lourenco & Shih 1993, Re 3,900", 0.5 + 1.18, -0.24),
+            ("measured: Parnaudeau et al. 2008, Re 3,900", 0.5 + 1.51, -0.34))
+
+
 def profile_means(nw, part: str, rows=slice(None)) -> tuple[np.ndarray, np.ndarray]:
     """(x/D (S,), time-mean u/U (S,), NaN where a station saw no liquid) over the samples `rows`."""
     x = np.array([p.x_over_d for p in nw.profile])

@@ -21,6 +21,7 @@ import numpy as np
 
 from analysis.near_wake import PART_LABELS, PARTS, centreline_spectrum, collected, probe_stats
 from analysis.near_wake import summary
+from analysis.mean_flow import MEASURED
 from analysis.street_detector import detect
 
 TABLE_STATS = (("v_rms_2", "v'rms/U x/D=2"), ("v_rms_5", "v'rms/U x/D=5"), ("u_rms_2", "u'rms/U x/D=2"),
@@ -102,6 +103,18 @@ def mean_flow_rows(variant, sums: dict):
     return md, numbers, profile
 
 
+def measured_rows(stations: int, numeric: bool) -> list[list]:
+    """The measured wakes of analysis/mean_flow.MEASURED as rows of the mean-flow table (their
+    closure point and minimum; no profile)."""
+    rows = []
+    for label, closure, low in MEASURED:
+        if numeric:
+            rows.append([label, "-"] + [math.nan] * (2 * stations) + [closure, math.nan, low, math.nan, math.nan])
+        else:
+            rows.append([label, "-"] + ["-"] * stations + [f"{closure:.2f}", f"{low:.3f}", "-"])
+    return rows
+
+
 def mean_flow_headers(numeric=False):
     heads = ["variant", "velocity"]
     if numeric:
@@ -133,6 +146,8 @@ def near_wake_report(runs: dict, out, skip: float = 0.3, wakes: dict | None = No
         curves[variant] = (nw, sums)
     if not table:
         return ""
+    flow_md += measured_rows(len(PROFILE_TABLE_X), numeric=False)
+    flow_csv += measured_rows(len(PROFILE_TABLE_X), numeric=True)
     md = write_tables(heads, table, out, csv_table=(csv_heads, table_csv))
     flow_out = out.with_name(out.name + "_mean_flow")
     md_flow = write_tables(mean_flow_headers(), flow_md, flow_out, csv_table=(mean_flow_headers(True), flow_csv))

@@ -93,4 +93,12 @@ def test_report_columns_name_the_part_they_show(runs, tmp_path):
         flow = list(csv.reader(fh))
     assert flow[0][:2] == ["variant", "velocity"]
     assert [r[1] for r in flow[1:4]] == ["total v", "overlay u'", "liquid v-u'"]
+    # The measured wakes close the table: their closure point (0.5 + L_r from the centre) and
+    # minimum, beside the runs' recirculation length and min u/U.
+    measured = {r[0]: r for r in flow if r[0].startswith("measured:")}
+    assert len(measured) == 2
+    parnaudeau = measured["measured: Parnaudeau et al. 2008, Re 3,900"]
+    assert float(parnaudeau[flow[0].index("recirculation length x/D")]) == pytest.approx(2.01)
+    assert float(parnaudeau[flow[0].index("min u/U")]) == -0.34
+    assert "measured: Lourenco & Shih 1993, Re 3,900" in md
     assert (tmp_path / "nw.png").stat().st_size > 0 and (tmp_path / "nw_mean_flow_profile.csv").exists()
