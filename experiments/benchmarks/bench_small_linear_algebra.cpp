@@ -4,7 +4,7 @@
 // micropolar stage's corrected curls (three 3 x 3 sums and one inverse per liquid particle), on
 // the resting block of bench_wcsph (spacing 0.02 m, h = 0.04 m) at 10 K and 60 K liquid
 // particles, 1 and 2 threads. Counter s_per_item: seconds per point, vortex particle or liquid
-// particle. Written to compare the hand-written 3 x 3 code with Eigen's (issue 18 item 10).
+// particle. Written to compare the hand-written 3 x 3 code with Eigen's.
 #include <benchmark/benchmark.h>
 
 #include <cmath>

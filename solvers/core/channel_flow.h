@@ -1,4 +1,4 @@
-// Open-channel boundary condition (METHOD.md section 4, the harness's own choice: the paper does
+// Open-channel boundary condition (the harness's own choice, docs/method_choices.md: the paper does
 // not say how liquid passes the obstacle). Liquid enters through the plane x = inflow_x at the
 // prescribed velocity v0 (along +x): particles in the buffer [inflow_x, inflow_x + buffer_length)
 // are driven at exactly v0, and a new lattice layer is injected whenever the newest layer has

@@ -1,5 +1,5 @@
 // The part of a liquid particle's velocity that a stage above the SPH added on top of the SPH
-// solution: the wake synthesis's u' (paper Eq. 9, METHOD.md section 7), declared by the wake
+// solution: the wake synthesis's u' (paper Eq. 9; docs/method_choices.md), declared by the wake
 // stages and taken out again before the next step's is added. The key lives in core because two
 // SPH stages read it when it exists: the viscosity leaves it out of the velocity it smooths
 // (fluid.viscosity_on_induced, sph/pressure_viscosity_forces.h), and the start relaxation zeroes

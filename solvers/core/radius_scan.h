@@ -2,7 +2,7 @@
 // radius of a query point. The grid gathers the candidates of a query's 3x3x3 cell block into one
 // contiguous run (about 190-220 points at h = 2 spacings) and calls this once per query, so this
 // loop is where the search spends its time (87 % of it, before it was vectorised, in a perf
-// profile of bench_wcsph's 60 K neighbour stage, 1 thread, 2026-12-21).
+// profile of bench_wcsph's 60 K neighbour stage, 1 thread).
 //
 // Two implementations that give identical lists, bit for bit: a scalar one (any CPU) and an
 // AVX-512 one, 8 candidates per instruction, used when the build targets a CPU with AVX-512F and VL

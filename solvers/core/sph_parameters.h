@@ -60,7 +60,7 @@ struct SphParameters {
   double dynamic_viscosity = 1.0;  // mu, Pa s: only used in the Reynolds number (Eq. 4)
   // false: the artificial viscosity acts on the SPH part of the velocity, v - u', so the wake's
   // synthesised u' is not damped as resolved flow (pressure_viscosity_forces.cpp); true: on the
-  // whole velocity, as until 2026-12-17. No effect without a wake stage (u' = 0).
+  // whole velocity. No effect without a wake stage (u' = 0).
   bool viscosity_on_induced = false;
   BoundaryPressure boundary_pressure = BoundaryPressure::kGhost;
   // What the momentum equation's pair sums see as pressure (sph/pressure_viscosity_forces.h).

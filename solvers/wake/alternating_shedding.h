@@ -1,4 +1,4 @@
-// The shedding mode of the filament variants (WakeParameters::Emission::kShedding; issue 17):
+// The shedding mode of the filament variants (WakeParameters::Emission::kShedding):
 // a Karman street instead of the paper's section loops. A bluff body in a current sheds one
 // vortex per half period from alternating sides, at f_s = St U / D (Roshko 1954; St = 0.2 for a
 // circular cylinder over a wide range of Re), each vortex holding what its separated shear

@@ -1,5 +1,5 @@
-// Vorticity and circulation of a filament born at separation point s (paper Eqs. 6-7; METHOD.md
-// section 6). Units: m, s, m^3 (V_s), m/s.
+// Vorticity and circulation of a filament born at separation point s (paper Eqs. 6-7;
+// docs/method_choices.md). Units: m, s, m^3 (V_s), m/s.
 #pragma once
 
 #include "core/vec3.h"

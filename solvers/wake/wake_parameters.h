@@ -1,7 +1,7 @@
-// Parameters of the turbulent wake synthesis (paper sections 4-5, Eqs. 4-10; METHOD.md sections
-// 5-7 and 9), shared by the filament and vortex particle variants so that they detect, emit and
-// superpose under identical rules. SI units. The scene's optional "wake" section sets them; the
-// loader resolves the 0 = "derived" defaults, so a state never holds a 0 there.
+// Parameters of the turbulent wake synthesis (paper sections 4-5, Eqs. 4-10; the choices in
+// docs/method_choices.md), shared by the filament and vortex particle variants so that they detect,
+// emit and superpose under identical rules. SI units. The scene's optional "wake" section sets
+// them; the loader resolves the 0 = "derived" defaults, so a state never holds a 0 there.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 namespace wake {
 
 struct WakeParameters {
-  // How filaments are born (METHOD.md section 6; issue 17).
+  // How filaments are born (docs/method_choices.md, "Shedding mode").
   //  kSections: the paper's Fig. 3 literally: at every event k / f, one closed loop per alpha-slab
   //    holding a separation point, sampled on the obstacle's section through it (two wall legs
   //    and a bottom chord, born on both sides at once: a standing eddy pair).
@@ -94,7 +94,7 @@ struct WakeParameters {
   // Scene default: h / 2.
   double core_radius = 0.0;
 
-  // How a filament's circulation is set (METHOD.md section 6).
+  // How a filament's circulation is set.
   //  kPaper: Eqs. 6-7 literally (up to paper_core_speed's limit below),
   //    Gamma = paper_scale * |omega_s| pi delta^2 with
   //    omega_s = Re_s (n_s x v_j) |d_sj| / (W(d_sj, h) V_s). Not dimensionally consistent
@@ -116,7 +116,7 @@ struct WakeParameters {
   // quick one's domain at 1.8 s. 0: no limit, Eqs. 6-7 as printed.
   double paper_core_speed = 0.1;
 
-  // How a section's nodes are ordered into a closed polygon (METHOD.md section 6).
+  // How a section's nodes are ordered into a closed polygon.
   //  kAngle: by angle around the section's centroid in plane alpha (star-shaped sections).
   //  kChain: nearest-neighbour chaining from the separation point (any section; jumps between
   //    disconnected pieces come out longer than Ld and are switched off).
@@ -129,7 +129,7 @@ struct WakeParameters {
   // induced velocity at the nodes (rings then travel by themselves).
   bool self_induction = false;
 
-  // How Eq. 9's induced velocity u' enters the liquid inside Cv (METHOD.md section 7).
+  // How Eq. 9's induced velocity u' enters the liquid inside Cv.
   //  kReplace: v <- v - u'_previous + u'_now; the induced part never accumulates.
   //  kAccumulate: v <- v + u'_now every step, Eq. 9 read as an increment (grows without bound
   //    under a frozen filament; kept to show why kReplace is the default).
@@ -185,8 +185,8 @@ struct WakeParameters {
   double vortex_half_life = 1.0;
 
   // Vortex particle variant only. kBaseline: particles move with the SPH velocity and stretch by
-  // its gradient, as Shao et al. 2013 is reconstructed (METHOD.md section 9). kFull, a full vortex
-  // particle method (issue 20; vortex/vortex_particle_method.h): each particle also moves with the
+  // its gradient, as Shao et al. 2013 is reconstructed. kFull, a full vortex
+  // particle method (vortex/vortex_particle_method.h): each particle also moves with the
   // velocity all the others induce (mutual induction), stretches by the gradient of the total
   // field (SPH + the particles' own), and diffuses its vorticity by particle strength exchange
   // with vortex_viscosity over the core radius. The half-life decay and the |v0| cap apply to both.

@@ -1,4 +1,4 @@
-// Vorticity and circulation of a newly shed filament (paper Eqs. 6-7; METHOD.md section 6) on
+// Vorticity and circulation of a newly shed filament (paper Eqs. 6-7; docs/method_choices.md) on
 // numbers worked out by hand.
 #include "wake/shed_circulation.h"
 
