@@ -136,6 +136,11 @@ def probe_stats(nw: NearWake, part: str = "total") -> list[dict]:
     return rows
 
 
+def centreline_v_rms(nw: NearWake, part: str = "total") -> dict:
+    """x/D -> centreline v'_rms/U of the velocity `part` (probe_stats' rows at y/D = 0)."""
+    return {r["x_over_d"]: r["v_rms"] for r in probe_stats(nw, part) if r["y_over_d"] == 0.0}
+
+
 def wake_frequency(nw: NearWake, part: str = "total") -> float:
     """The peak of centreline_spectrum above 2 / record length (Hz), NaN if none."""
     f, total = centreline_spectrum(nw, part)

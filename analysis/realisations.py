@@ -28,12 +28,9 @@ STATISTICS = ("liquid v'/U x/D 1-3", "total v'/U x/D 1-3", "liquid street", "sur
 def run_statistics(nw) -> dict:
     """One run's headline numbers: mean centreline v'_rms/U over x/D 1-3 of the liquid part and
     of the total, 1 where the liquid part sheds (else 0), the surface elevation rms over D."""
-    def mean_v(part):
-        rows = {r["x_over_d"]: r["v_rms"] for r in near_wake.probe_stats(nw, part) if r["y_over_d"] == 0.0}
-        return float(np.nanmean([rows[x] for x in street_detector.STRENGTH_PROBES]))
-
-    return {"liquid v'/U x/D 1-3": mean_v("liquid"), "total v'/U x/D 1-3": mean_v("total"),
-            "liquid street": 1.0 if street_detector.detect(nw, "liquid")["sheds"] else 0.0,
+    liquid, total = street_detector.detect(nw, "liquid"), street_detector.detect(nw, "total")
+    return {"liquid v'/U x/D 1-3": liquid["v_rms"], "total v'/U x/D 1-3": total["v_rms"],
+            "liquid street": 1.0 if liquid["sheds"] else 0.0,
             "surface rms /D": near_wake.surface_stats(nw)["elevation_rms_over_d"]}
 
 

@@ -29,8 +29,7 @@ def row(path: Path, skip: float) -> dict:
     wake = run.parameters.get("wake", {})
     nw = near_wake.collect(path, skip)
     d = street_detector.detect(nw, "liquid")
-    at2 = {part: next(r["v_rms"] for r in near_wake.probe_stats(nw, part)
-                      if r["x_over_d"] == 2.0 and r["y_over_d"] == 0.0) for part in near_wake.PARTS}
+    at2 = {part: near_wake.centreline_v_rms(nw, part)[2.0] for part in near_wake.PARTS}
     band = near_wake.experimental_strouhal(nw.nominal_reynolds)
     shed = run.steps.get("elements_emitted")
     return {

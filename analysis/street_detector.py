@@ -38,7 +38,7 @@ def detect(nw, part: str = "liquid") -> dict:
     """The detector's measures and verdict for velocity `part` of the collected near wake `nw`:
     v_rms (mean centreline v'_rms/U over STRENGTH_PROBES), peak_hz, peak_share, periods, sheds
     (bool), strouhal (peak f D / U where it sheds, else NaN) and reason ('' where it sheds)."""
-    rows = {r["x_over_d"]: r["v_rms"] for r in near_wake.probe_stats(nw, part) if r["y_over_d"] == 0.0}
+    rows = near_wake.centreline_v_rms(nw, part)
     v_rms = float(np.nanmean([rows[x] for x in STRENGTH_PROBES]))
     t = nw.probes[0].time
     record = float(t[-1] - t[0]) if len(t) > 1 else 0.0

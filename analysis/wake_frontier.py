@@ -38,7 +38,7 @@ HEADERS = ("run", "cost (core-s / s)", "err v' liquid", "err v' total", "err mea
 
 
 def centreline_v(nw, part: str) -> np.ndarray:
-    rows = {r["x_over_d"]: r["v_rms"] for r in near_wake.probe_stats(nw, part) if r["y_over_d"] == 0.0}
+    rows = near_wake.centreline_v_rms(nw, part)
     return np.array([rows[x] for x in V_PROBES])
 
 

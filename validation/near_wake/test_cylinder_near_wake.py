@@ -70,7 +70,7 @@ def wakes(tmp_path_factory):
 
 
 def centreline(nw, part="total") -> dict:
-    return {r["x_over_d"]: r["v_rms"] for r in near_wake.probe_stats(nw, part) if r["y_over_d"] == 0.0}
+    return near_wake.centreline_v_rms(nw, part)
 
 
 def verdict(name, d) -> str:
