@@ -10,11 +10,7 @@ double held(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
-double listBytes(const NeighbourLists& lists) {
-  double b = held(lists.offsets) + held(lists.indices);
-  for (const auto& s : lists.scratch) b += held(s);
-  return b;
-}
+double listBytes(const NeighbourLists& lists) { return static_cast<double>(lists.bytes()); }
 
 double boundaryBytes(const BoundaryParticles& b) {
   return held(b.position) + held(b.velocity) + held(b.normal) + held(b.volume) +

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -215,8 +216,15 @@ void NeighbourSearch::queryOne(const Vec3& q, CandidateBlock& block,
   // contiguous scan of them costs less than deciding which to skip.
   if (cell != block.cell) gatherBlock(c, cell, block);
   const std::uint32_t size = block.size;
-  if (count + size + radius_scan::kSlack > buf.size())
-    buf.resize(std::max(2 * buf.size(), count + size + radius_scan::kSlack));
+  const std::size_t need = count + size + radius_scan::kSlack;
+  // A quarter of room, not a doubling: the buffer is kept between calls, so its room is paid for
+  // as long as the run lasts (4 M particles: a doubled list was 50-70 B per particle of room).
+  // (reserve first: resize alone would double the capacity.)
+  if (need > buf.size()) {
+    const std::size_t room = std::max<std::size_t>(need + need / 4, 4096);
+    buf.reserve(room);
+    buf.resize(room);
+  }
   count = radius_scan::appendWithin(block.view(), 0, size, q.x, q.y, q.z, radius_ * radius_,
                                     buf.data(), count);
 }
@@ -226,22 +234,22 @@ void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) 
   out.offsets.resize(n + 1);
   out.offsets[0] = 0;
   const auto max_threads = static_cast<std::size_t>(omp_get_max_threads());
-  // Thread 0 writes straight into out.indices and the others into kept buffers, so no pages are
-  // faulted in anew each call and only threads 1.. copy their part.
-  out.scratch.resize(max_threads);
+  // One part per thread, each written into that part's kept buffer: nothing is copied after the
+  // scan, and only the offsets of threads 1.. are shifted to the concatenation's positions.
+  std::size_t nt_used = 1;
   std::vector<std::size_t> start(max_threads + 1, 0);
+  if (out.parts.size() < max_threads) out.parts.resize(max_threads);
 #pragma omp parallel
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
-    std::vector<std::uint32_t>& buf = t == 0 ? out.indices : out.scratch[t];
-    // Buffers only grow (queryOne doubles them), so steady state writes no zero fill: thread 0's
-    // ends each call at the total size, which covers its share next time.
+    NeighbourLists::Part& part = out.parts[t];
+    part.first_query = begin;
     std::size_t count = 0;
     CandidateBlock block;
     for (std::size_t i = begin; i < end; ++i) {
-      queryOne(queries[i], block, buf, count);
+      queryOne(queries[i], block, part.buffer, count);
       out.offsets[i + 1] = static_cast<std::uint32_t>(count);
     }
     start[t + 1] = count;
@@ -249,25 +257,20 @@ void NeighbourSearch::query(std::span<const Vec3> queries, NeighbourLists& out) 
 #pragma omp single
     {
       for (std::size_t k = 0; k < nt; ++k) start[k + 1] += start[k];
-      out.indices.resize(start[nt]);
+      nt_used = nt;
     }
+    part.first_pair = start[t];
     if (t > 0) {
       const auto shift = static_cast<std::uint32_t>(start[t]);
       for (std::size_t i = begin; i < end; ++i) out.offsets[i + 1] += shift;
     }
-    // The parts of threads 1.. go to their places in out.indices; every thread copies an equal
-    // slice of them (at 240 K particles and 2 threads, ~30 neighbours each, thread 1's part is
-    // ~14 MB per call, which it alone would copy while the others wait).
-    const std::size_t from = start[1], span = start[nt] - start[1];
-    const std::size_t lo = from + span * t / nt, hi = from + span * (t + 1) / nt;
-    for (std::size_t part = 1; part < nt; ++part) {
-      const std::size_t a = std::max(lo, start[part]), b = std::min(hi, start[part + 1]);
-      if (a < b)
-        std::copy(out.scratch[part].begin() + static_cast<std::ptrdiff_t>(a - start[part]),
-                  out.scratch[part].begin() + static_cast<std::ptrdiff_t>(b - start[part]),
-                  out.indices.begin() + static_cast<std::ptrdiff_t>(a));
-    }
   }
+  if (start[nt_used] > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("neighbour lists hold more than 2^32 pairs in one query (" +
+                            std::to_string(start[nt_used]) + "): the 32-bit offsets cannot");
+  // Parts beyond this call's thread count (a call with fewer threads than an earlier one) go, so
+  // that of() never finds a stale part; their buffers are released with them.
+  out.parts.resize(nt_used);
 }
 
 std::size_t NeighbourSearch::bytes() const {

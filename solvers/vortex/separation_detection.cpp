@@ -25,8 +25,7 @@ bool transposeBoundaryLists(const SimulationState& state, std::span<const std::u
       state.boundary_grid.radius() != state.liquid_grid.radius())
     return false;
   if (obstacle.empty()) {
-    out.offsets.assign(1, 0);
-    out.indices.clear();
+    out.assignSinglePart({0});
     return true;
   }
   std::vector<std::int64_t> slot(b.size(), -1);
@@ -48,16 +47,16 @@ bool transposeBoundaryLists(const SimulationState& state, std::span<const std::u
   std::vector<std::uint32_t> candidates;
   for (std::size_t i = 0; i < f.size(); ++i)
     if (near(f.position[i])) candidates.push_back(static_cast<std::uint32_t>(i));
-  out.offsets.assign(obstacle.size() + 1, 0);
+  std::vector<std::uint32_t> offsets(obstacle.size() + 1, 0);
   for (const std::uint32_t i : candidates)
     for (const std::uint32_t k : lists.of(i))
-      if (slot[k] >= 0) ++out.offsets[static_cast<std::size_t>(slot[k]) + 1];
-  for (std::size_t q = 0; q < obstacle.size(); ++q) out.offsets[q + 1] += out.offsets[q];
-  out.indices.resize(out.offsets.back());
-  std::vector<std::uint32_t> fill(out.offsets.begin(), out.offsets.end() - 1);
+      if (slot[k] >= 0) ++offsets[static_cast<std::size_t>(slot[k]) + 1];
+  for (std::size_t q = 0; q < obstacle.size(); ++q) offsets[q + 1] += offsets[q];
+  std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+  std::vector<std::uint32_t>& indices = out.assignSinglePart(std::move(offsets));
   for (const std::uint32_t i : candidates)
     for (const std::uint32_t k : lists.of(i))
-      if (slot[k] >= 0) out.indices[fill[static_cast<std::size_t>(slot[k])]++] = i;
+      if (slot[k] >= 0) indices[fill[static_cast<std::size_t>(slot[k])]++] = i;
   return true;
 }
 

@@ -46,12 +46,13 @@ ShedVortex shedVortexAt(const SimulationState& state, const SeparationResult& se
   state.liquid_grid.query(std::span<const Vec3>(&xs, 1), scratch);
   double best = std::numeric_limits<double>::infinity();
   std::uint32_t j = 0;
-  for (const std::uint32_t k : scratch.indices)
+  const std::span<const std::uint32_t> near = scratch.of(0);
+  for (const std::uint32_t k : near)
     if (squaredNorm(state.liquid.position[k] - xs) < best) {
       best = squaredNorm(state.liquid.position[k] - xs);
       j = k;
     }
-  if (scratch.indices.empty()) return {};
+  if (near.empty()) return {};
   const double d = std::sqrt(best);
   const double wv = state.kernel.value(d);
   if (!(wv > 0.0)) return {};

@@ -22,7 +22,7 @@ double sectionSurfaceHeight(std::span<const Vec3> section, const LiquidParticles
                             const NeighbourSearch& liquid_grid, NeighbourLists& scratch) {
   liquid_grid.query(section, scratch);
   double top = -std::numeric_limits<double>::infinity();
-  for (std::uint32_t j : scratch.indices) top = std::max(top, liquid.position[j].z);
+  scratch.forEachEntry([&](std::uint32_t j) { top = std::max(top, liquid.position[j].z); });
   return top;
 }
 

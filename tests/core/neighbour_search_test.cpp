@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <string>
 #include <tuple>
 
 #include "core/morton.h"
@@ -148,8 +149,8 @@ TEST(NeighbourSearch, ZOrderIsAPermutationAndAdoptingItKeepsResults) {
   expectSameSets(lists, bruteForce(reordered, reordered, 0.07));
 }
 
-// 1 to 4 threads (3 and 4 oversubscribe a 2-core machine, and they are what exercises the copy
-// of several threads' parts into the lists).
+// 1 to 4 threads (3 and 4 oversubscribe a 2-core machine, and they are what exercises lists in
+// several parts).
 TEST(NeighbourSearch, ResultsDoNotDependOnThreadCount) {
   const std::vector<Vec3> pts = uniformPoints(5000, {0, 0, 0}, {1, 1, 1}, 13);
   NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.06);
@@ -165,7 +166,42 @@ TEST(NeighbourSearch, ResultsDoNotDependOnThreadCount) {
     grid.query(pts, many);
     grid.query(pts, many);  // a second call reuses the kept buffers
     EXPECT_EQ(one.offsets, many.offsets) << threads << " threads";
-    EXPECT_EQ(one.indices, many.indices) << threads << " threads";
+    EXPECT_EQ(one.flattened(), many.flattened()) << threads << " threads";
+  }
+  omp_set_num_threads(saved);
+}
+
+// One NeighbourLists reused across calls whose thread count and query count change (more threads
+// than queries leaves parts empty; fewer threads than before drops parts): every list, read
+// through of() at each part's edges, equals brute force, and the kept buffers hold each pair
+// once, with at most a quarter of room over the largest share each part has held (plus a 16 KB
+// floor per part).
+TEST(NeighbourSearch, ReusedListsFollowThreadAndQueryCounts) {
+  const std::vector<Vec3> pts = uniformPoints(3000, {0, 0, 0}, {1, 1, 1}, 5);
+  const std::vector<Vec3> few(pts.begin(), pts.begin() + 3);
+  NeighbourSearch grid({0, 0, 0}, {1, 1, 1}, 0.08);
+  grid.build(pts);
+  const int saved = omp_get_max_threads();
+  NeighbourLists lists;
+  std::vector<std::size_t> largest;
+  for (const auto& [threads, queries] :
+       std::vector<std::pair<int, const std::vector<Vec3>*>>{
+           {4, &pts}, {4, &few}, {1, &pts}, {2, &pts}, {3, &few}, {2, &few}}) {
+    omp_set_num_threads(threads);
+    grid.query(*queries, lists);
+    SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(queries->size()) +
+                 " queries");
+    expectSameSets(lists, bruteForce(*queries, pts, 0.08));
+    EXPECT_EQ(lists.parts.size(), static_cast<std::size_t>(threads));
+    EXPECT_EQ(lists.flattened().size(), lists.totalPairs());
+    // A part's buffer keeps the room of its largest share so far (dropped parts start anew).
+    largest.resize(lists.parts.size(), 0);
+    for (std::size_t p = 0; p < lists.parts.size(); ++p) {
+      largest[p] = std::max(largest[p], lists.partEntries(p).size());
+      EXPECT_LE(static_cast<double>(lists.parts[p].buffer.capacity()),
+                1.25 * static_cast<double>(largest[p] + 400) + 4096.0)
+          << "part " << p;
+    }
   }
   omp_set_num_threads(saved);
 }
