@@ -10,7 +10,9 @@ double held(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
-double listBytes(const NeighbourLists& lists) { return static_cast<double>(lists.bytes()); }
+double listBytes(const NeighbourLists& lists) {
+  return static_cast<double>(lists.bytes());
+}
 
 double boundaryBytes(const BoundaryParticles& b) {
   return held(b.position) + held(b.velocity) + held(b.normal) + held(b.volume) +

@@ -184,8 +184,7 @@ TEST(NeighbourSearch, ReusedListsFollowThreadAndQueryCounts) {
   const int saved = omp_get_max_threads();
   NeighbourLists lists;
   std::vector<std::size_t> largest;
-  for (const auto& [threads, queries] :
-       std::vector<std::pair<int, const std::vector<Vec3>*>>{
+  for (const auto& [threads, queries] : std::vector<std::pair<int, const std::vector<Vec3>*>>{
            {4, &pts}, {4, &few}, {1, &pts}, {2, &pts}, {3, &few}, {2, &few}}) {
     omp_set_num_threads(threads);
     grid.query(*queries, lists);
