@@ -520,7 +520,8 @@ void bindDeclaredOutputs(PyClass& c) {
       "wake_region",
       [](const py::object& s) {
         const CallGuard held = simOf(s).guard();
-        const Domain& r = wakeState(stateOf(s)).region;
+        const WakeState* wake = stateOf(s).components.find<WakeState>();
+        const Domain r = wake ? wake->region : Domain{{1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}};
         return py::make_tuple(py::make_tuple(r.min.x, r.min.y, r.min.z),
                               py::make_tuple(r.max.x, r.max.y, r.max.z));
       },

@@ -14,8 +14,6 @@
 #include "runner/writer_lock.h"
 #include "runner/xdmf_writer.h"
 #include "wake/build_info.h"
-#include "wake/wake_region.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
@@ -582,13 +580,10 @@ void Hdf5Output::writeFrame(const Simulation& sim) {
     writeVec3Dataset(g, "boundary_positions", state.boundary.position);
     writeVec3Dataset(g, "boundary_velocities", state.boundary.velocity);
   }
-  const WakeState& ws = wakeState(state);
-  const Domain region = wakeRegion(state.boundary, ws.parameters.flow_velocity,
-                                   ws.parameters.region_length, ws.parameters.region_margin);
-  if (!isEmpty(region)) {
-    writeArrayAttribute(g, "wake_region_min", {region.min.x, region.min.y, region.min.z});
-    writeArrayAttribute(g, "wake_region_max", {region.max.x, region.max.y, region.max.z});
-  }
+  // The attributes the variant and the scene's sections declared (e.g. the wake region's corners).
+  for (const FrameAttribute& a : state.fields.frameAttributes())
+    if (const std::vector<double> values = a.value(state); !values.empty())
+      writeArrayAttribute(g, std::string(a.info.name), values);
   // The variant's element groups, as it declared them.
   for (std::size_t k = 0; k < groups.size(); ++k) {
     H5::Group target = groups[k].name.empty() ? g : g.createGroup(groups[k].name);

@@ -180,6 +180,13 @@ void JsonReader::acceptOldName(const std::string& old_key, const std::string& ne
                     keyPath(new_key) + "' (same meaning and range); read as such");
 }
 
+bool JsonReader::gives(const std::string& key) const {
+  if (has(key)) return true;
+  for (const auto& [new_key, old_key] : old_names_)
+    if (new_key == key && has(old_key)) return true;
+  return false;
+}
+
 double JsonReader::number(const std::string& key, double fallback, Range range) {
   const nlohmann::json* v = lookup(key);
   double value = fallback;

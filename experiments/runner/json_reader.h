@@ -54,6 +54,8 @@ class JsonReader {
   Vec3 requiredVec3(const std::string& key);
 
   bool has(const std::string& key) const { return object_.contains(key); }
+  // Whether the document gives `key`, under its own name or an old one (acceptOldName).
+  bool gives(const std::string& key) const;
   // A key renamed: a document that still gives `old_key` is read as if it gave `new_key` (its
   // value recorded under the new name), with a note in `notices` naming both; giving both is
   // an error. Call before reading `new_key`.

@@ -13,8 +13,6 @@
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"
 #include "sph/tait_equation_of_state.h"
-#include "wake/alternating_shedding.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 
@@ -320,10 +318,6 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   // The parameters of the variants' own stages (their declared sections), read when a pipeline
   // is built.
   state->components.assignFrom(scene.parameters);
-  // Every state gets the wake component, so that the output and the checkpoint read the same
-  // (empty) wake of variants without one.
-  WakeState& wake_state = wakeState(*state);
-  wake_state.parameters = scene.wake;
   state->resort_interval = scene.resort_interval;
   sampleTankWalls(scene.tank, scene.sph.spacing, state->boundary);
   for (int a = 0; a < 3; ++a) {
@@ -343,9 +337,9 @@ std::unique_ptr<SimulationState> buildInitialState(const SceneConfig& scene,
   std::vector<std::uint32_t> kept_ids;
   removeLiquidAtObstacles(scene, *geometry, state->boundary, state->liquid, &kept_ids);
   requireLiquidInEveryBlock(scene, first_ids, kept_ids, true);
-  resolveSheddingParameters(wake_state.parameters, state->boundary, scene.sph.rest_density,
-                            scene.sph.dynamic_viscosity);
-  wake_state.next_emission_time = 1.0 / wake_state.parameters.emission_frequency;
+  // What each section derives from the sampled scene, on every run whatever its variant.
+  for (const SceneSection& section : scene.sections)
+    if (section.prepare) section.prepare(*state);
   if (scene.channel) state->channel = makeChannel(scene, state->liquid);
   // Static boundaries get their grid and Akinci volumes once, here, so frame 0 already has them.
   state->boundary_grid.build(state->boundary.position);

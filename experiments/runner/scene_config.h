@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,6 @@
 #include "core/vec3.h"
 #include "mesh/mesh_placement.h"
 #include "variants/variant_registry.h"
-#include "wake/wake_parameters.h"
 
 namespace wake {
 
@@ -78,7 +78,15 @@ struct SceneConfig {
   // The declared sections' structs (core/scene_section.h), one per section by type, e.g.
   // parameters.find<MicropolarParameters>(); the builder hands them to the state's components.
   StateComponents parameters;
-  WakeParameters wake;  // every 0 = "derived" default resolved
+  // The struct of declared section P, e.g. scene.section<WakeParameters>(); throws
+  // std::out_of_range when the scene was read without that section.
+  template <class P>
+  const P& section() const {
+    if (const P* p = parameters.find<P>()) return *p;
+    throw std::out_of_range("the scene was read without the section of this parameter struct");
+  }
+  // The sections the scene was read with (the registry's), whose prepare hooks the builder runs.
+  std::vector<SceneSection> sections;
   int resort_interval = 20;
   // discretisation.start_jitter: each start particle moved by up to this fraction of the spacing
   // along each axis, uniformly at random from the scene's seed; 0 keeps the lattice. A run's

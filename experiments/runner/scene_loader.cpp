@@ -93,110 +93,53 @@ void readFaults(JsonReader r, FaultLimits& f) {
   r.rejectUnknownKeys();
 }
 
-// A section a variant declares (core/scene_section.h): every declared key read with its range or
-// choices, unknown keys refused, then the struct built (with its derived defaults) and kept in
-// the scene's parameters; the resolved scene records what the struct holds.
+// A section a variant declares (core/scene_section.h): every declared key read with its type and
+// range or choices (a key with a derived default only when given; a renamed key under its old
+// name too, with a notice), unknown keys refused, then the struct built with its derived defaults
+// and kept in the scene's parameters; the resolved scene records what the struct holds. Read
+// after the obstacles: derived defaults may depend on them (the wake's d0 on their spacing).
 void readDeclaredSection(JsonReader r, const SceneSection& section, SceneConfig& s) {
+  using Kind = SectionParameter::Kind;
   SectionValues values;
   for (const SectionParameter& p : section.parameters) {
-    if (p.kind == SectionParameter::Kind::kNumber)
-      values.numbers[p.name] = r.number(p.name, p.default_number, p.range);
-    else
-      values.choices[p.name] = r.choice(p.name, p.default_choice, p.choices);
+    if (!p.old_name.empty()) r.acceptOldName(p.old_name, p.name, s.notices);
+    if (r.gives(p.name)) values.given.insert(p.name);
+    if (!p.derived_default.empty() && !values.has(p.name)) continue;
+    switch (p.kind) {
+      case Kind::kNumber:
+        values.numbers[p.name] = r.number(p.name, p.default_number, p.range);
+        break;
+      case Kind::kInteger:
+        values.numbers[p.name] = static_cast<double>(
+            r.integer(p.name, static_cast<long long>(p.default_number), p.range));
+        break;
+      case Kind::kBoolean:
+        values.booleans[p.name] = r.boolean(p.name, p.default_boolean);
+        break;
+      case Kind::kChoice:
+        values.choices[p.name] = r.choice(p.name, p.default_choice, p.choices);
+        break;
+    }
   }
   r.rejectUnknownKeys();
-  const SectionValues held = section.store(values, s.sph, s.parameters);
-  nlohmann::json& resolved = s.resolved[section.name];
-  for (const auto& [key, value] : held.numbers) resolved[key] = value;
-  for (const auto& [key, value] : held.choices) resolved[key] = value;
-}
-
-// Optional; used by the wake variants (wake/wake_parameters.h). Read after the obstacles: d0's
-// default is half the first obstacle's spacing.
-void readWake(JsonReader r, SceneConfig& s) {
-  WakeParameters& w = s.wake;
-  const double h = s.sph.support_radius;
-  const bool shedding = r.choice("emission", "sections", {"sections", "shedding"}) == "shedding";
-  w.emission = shedding ? WakeParameters::Emission::kShedding : WakeParameters::Emission::kSections;
-  w.critical_reynolds = r.number("critical_reynolds", w.critical_reynolds, Range::nonNegative());
-  // The shedding mode derives f from St and the body (2 St |v0| / D, at build time: D is
-  // measured on the sampled obstacle), and its Cv margin and taper from D; -1 marks "derived".
-  if (shedding && r.has("emission_frequency"))
-    r.fail("emission_frequency",
-           "is derived in the shedding mode (2 St |v0| / D); set wake.strouhal instead");
-  if (shedding) {
-    // Absent: St(Re) at the nominal Re, resolved with D at build time (0 marks "derived").
-    w.strouhal = r.has("strouhal") ? r.number("strouhal", 0.2, {0.0, 1.0, true, false}) : 0.0;
-    w.shed_core_ratio = r.number("shed_core_ratio", w.shed_core_ratio, {0.0, 1.0, true, false});
-    w.shed_columns = r.boolean("shed_columns", w.shed_columns);
-  } else {
-    w.emission_frequency =
-        r.number("emission_frequency", w.emission_frequency, {0.0, 1.0e6, true, false});
-  }
-  w.max_segment_length = r.number("max_segment_length", w.max_segment_length, Range::positive());
-  w.region_length = r.number("region_length", w.region_length, Range::positive());
-  const bool derive_margin = shedding && !r.has("region_margin");
-  const bool derive_taper = shedding && !r.has("region_taper");
-  w.region_margin = r.number("region_margin", h, Range::nonNegative());
-  w.region_taper = r.number("region_taper", 0.0, Range::nonNegative());
-  if (derive_margin) w.region_margin = -1.0;
-  if (derive_taper) w.region_taper = -1.0;
-  w.surface_images = r.boolean("surface_images", shedding);
   const double obstacle_spacing = s.obstacles.empty() ? s.sph.spacing : s.obstacles[0].spacing;
-  w.section_half_width = r.number("section_half_width", 0.5 * obstacle_spacing, Range::positive());
-  w.core_radius = r.number("core_radius", 0.5 * h, Range::positive());
-  w.slab_width = r.number("slab_width", std::max(2.0 * w.section_half_width, 2.0 * w.core_radius),
-                          Range::positive());
-  w.node_spacing = r.number("node_spacing", std::max(w.core_radius, 2.0 * w.section_half_width),
-                            Range::positive());
-  r.acceptOldName("vertex_offset", "node_offset", s.notices);
-  w.node_offset = r.number("node_offset", w.node_offset, Range::closed(0.0, h));
-  w.circulation = r.choice("circulation", "physical", {"physical", "paper"}) == "paper"
-                      ? WakeParameters::Circulation::kPaper
-                      : WakeParameters::Circulation::kPhysical;
-  w.paper_scale = r.number("paper_scale", w.paper_scale, Range::positive());
-  w.paper_core_speed = r.number("paper_core_speed", w.paper_core_speed, Range::nonNegative());
-  // Eqs. 6-7 give a section loop's circulation from one separation point; a shed line takes
-  // its half period's flux.
-  if (shedding && w.circulation == WakeParameters::Circulation::kPaper)
-    r.fail("circulation",
-           "\"paper\" (Eqs. 6-7) applies to wake.emission \"sections\"; the "
-           "shedding mode sheds U_e^2 / (2 f) per line");
-  w.ordering = r.choice("ordering", "angle", {"angle", "chain"}) == "chain"
-                   ? WakeParameters::Ordering::kChain
-                   : WakeParameters::Ordering::kAngle;
-  w.exact_segment =
-      r.choice("biot_savart", "midpoint", {"midpoint", "exact_segment"}) == "exact_segment";
-  w.self_induction = r.boolean("self_induction", w.self_induction);
-  w.superposition = r.choice("superposition", "replace", {"replace", "accumulate"}) == "accumulate"
-                        ? WakeParameters::Superposition::kAccumulate
-                        : WakeParameters::Superposition::kReplace;
-  w.evaluation_interval = static_cast<int>(
-      r.integer("evaluation_interval", w.evaluation_interval, Range::closed(1, 1000)));
-  w.evaluation_spacing = r.number("evaluation_spacing", w.evaluation_spacing, Range::nonNegative());
-  w.opening_angle = r.number("opening_angle", w.opening_angle, {0.0, 1.0, false, true});
-  w.element_budget = r.number("element_budget", w.element_budget, Range::nonNegative());
-  w.budget_removal = r.choice("budget_removal", "longest", {"longest", "oldest"}) == "oldest"
-                         ? WakeParameters::BudgetRemoval::kOldest
-                         : WakeParameters::BudgetRemoval::kLongest;
-  if (shedding)
-    w.vortex_emission_frequency = r.number("vortex_emission_frequency", w.vortex_emission_frequency,
-                                           {0.0, 1.0e6, true, false});
-  else if (r.has("vortex_emission_frequency"))
-    r.fail("vortex_emission_frequency",
-           "applies to the shedding mode; in the sections mode the vortex particles share "
-           "wake.emission_frequency");
-  w.vortex_half_life = r.number("vortex_half_life", w.vortex_half_life, Range::positive());
-  w.vortex_particle_method =
-      r.choice("vortex_particle_method", "baseline", {"baseline", "full"}) == "full"
-          ? WakeParameters::VortexParticleMethod::kFull
-          : WakeParameters::VortexParticleMethod::kBaseline;
-  w.vortex_viscosity = r.number("vortex_viscosity", s.sph.dynamic_viscosity / s.sph.rest_density,
-                                Range::nonNegative());
-  r.rejectUnknownKeys();
-  if (!(norm(s.flow_velocity) > 0.0))
-    r.fail("critical_reynolds", "wake synthesis needs a non-zero flow_velocity (v0)");
-  w.flow_velocity = s.flow_velocity;
+  SectionValues held;
+  try {
+    held = section.store(values, {s.sph, obstacle_spacing, s.flow_velocity}, s.parameters);
+  } catch (const SectionError& e) {
+    r.fail(e.key, e.what());
+  }
+  nlohmann::json& resolved = s.resolved[section.name];
+  for (const SectionParameter& p : section.parameters) {
+    if (p.kind == Kind::kInteger)
+      resolved[p.name] = static_cast<long long>(held.numbers.at(p.name));
+    else if (p.kind == Kind::kNumber)
+      resolved[p.name] = held.numbers.at(p.name);
+    else if (p.kind == Kind::kBoolean)
+      resolved[p.name] = held.booleans.at(p.name);
+    else
+      resolved[p.name] = held.choices.at(p.name);
+  }
 }
 
 void requireOrdered(const JsonReader& r, const std::string& key, const Vec3& lo, const Vec3& hi) {
@@ -483,14 +426,14 @@ SceneConfig parseScene(const nlohmann::json& document, const std::string& origin
   readDiscretisation(top.child("discretisation"), s);
   readTime(top.child("time"), s);
   readFaults(top.child("faults"), s.fault_limits);
-  for (const SceneSection& section : sections)
-    readDeclaredSection(top.child(section.name), section, s);
   readTank(top.child("tank"), s);
   readLiquidBlocks(top, s);
   if (top.has("channel")) readChannel(top.child("channel"), s);
   if (!s.channel) s.flow_velocity = top.vec3("flow_velocity", s.flow_velocity);
   readObstacles(top, s);
-  readWake(top.child("wake"), s);
+  for (const SceneSection& section : sections)
+    readDeclaredSection(top.child(section.name), section, s);
+  s.sections = sections;
   top.rejectUnknownKeys();
   resolveHydrostaticReference(s);
   requireClosedTankForSettling(s);

@@ -8,7 +8,6 @@
 #include "runner/scene_builder.h"
 #include "sph/start_relaxation.h"
 #include "variants/wcsph_stages.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
@@ -74,18 +73,13 @@ Simulation::Simulation(SceneConfig scene, const std::string& variant,
     relaxation_ = relaxStart(*state_, forces, scene_.relaxation_time, scene_.relaxation_damping);
   }
   pipeline_ = info.make(*state_);
-  // What the shedding mode derives from the sampled obstacle (and the clock the variant's
-  // pipeline runs on) is recorded with the scene.
-  if (const WakeParameters& p = wakeState(*state_).parameters;
-      p.emission == WakeParameters::Emission::kShedding) {
-    nlohmann::json& w = scene_.resolved["wake"];
-    w["body_width"] = p.body_width;
-    w["emission_frequency"] = p.emission_frequency;
-    w["strouhal"] = p.strouhal;
-    w["nominal_reynolds"] = p.nominal_reynolds;
-    w["street"] = p.street;
-    w["region_margin"] = p.region_margin;
-    w["region_taper"] = p.region_taper;
+  // What the sections' prepare hooks and the pipeline derived from the built scene (the body's
+  // width, a variant's own clock) is recorded with the scene, over the values read.
+  for (const auto& [section, values] : state_->fields.resolved()) {
+    nlohmann::json& into = scene_.resolved[section];
+    for (const auto& [key, v] : values.numbers) into[key] = v;
+    for (const auto& [key, v] : values.booleans) into[key] = v;
+    for (const auto& [key, v] : values.choices) into[key] = v;
   }
 }
 

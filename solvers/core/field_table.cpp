@@ -26,6 +26,18 @@ void FieldTable::add(ElementGroup group) {
   addOrReplace(groups_, std::move(group), [](const ElementGroup& g) { return g.name; });
 }
 
+void FieldTable::add(FrameAttribute attribute) {
+  addOrReplace(attributes_, std::move(attribute),
+               [](const FrameAttribute& a) { return a.info.name; });
+}
+
+void FieldTable::resolve(const std::string& section, const SectionValues& values) {
+  SectionValues& held = resolved_[section];
+  for (const auto& [key, v] : values.numbers) held.numbers.insert_or_assign(key, v);
+  for (const auto& [key, v] : values.booleans) held.booleans.insert_or_assign(key, v);
+  for (const auto& [key, v] : values.choices) held.choices.insert_or_assign(key, v);
+}
+
 const StepCounter* FieldTable::findCounter(std::string_view name) const {
   for (const StepCounter& c : counters_)
     if (c.info.name == name) return &c;

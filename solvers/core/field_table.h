@@ -1,12 +1,14 @@
 // What a variant's stages write besides the liquid's per-particle fields (those are declared on
 // LiquidParticles, core/particle_fields.h): per-step counters (one column each in the output's
-// step table) and per-frame element groups (e.g. the filaments: a subgroup of every frame, with
-// rows of their own). The variant's pipeline factory declares them on SimulationState::fields
-// when it builds the pipeline; the HDF5 writer, the checkpoint and the Python binding loop over
-// them, so no writer names a stage or a variant.
+// step table), per-frame element groups (e.g. the filaments: a subgroup of every frame, with
+// rows of their own), per-frame attributes, and the values derived while the run was built that
+// the resolved scene records. The variant's pipeline factory (or a scene section's prepare hook,
+// core/scene_section.h) declares them on SimulationState::fields; the HDF5 writer, the
+// checkpoint and the Python binding loop over them, so no writer names a stage or a variant.
 #pragma once
 
 #include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "core/field_info.h"
+#include "core/scene_section.h"
 
 namespace wake {
 
@@ -38,21 +41,38 @@ struct ElementGroup {
   std::function<void(SimulationState&, const std::vector<StoredColumn>&)> restore;
 };
 
+// Numbers written as an attribute of every frame (e.g. a corner of the wake region, m). A frame
+// in which `value` returns nothing has no such attribute.
+struct FrameAttribute {
+  FieldInfo info;  // `use` is not read: attributes go into frames only
+  std::function<std::vector<double>(const SimulationState&)> value;
+};
+
 class FieldTable {
  public:
   // A second declaration of the same name replaces the first (a pipeline built twice on one
   // state declares everything twice).
   void add(StepCounter counter);
   void add(ElementGroup group);
+  void add(FrameAttribute attribute);
+
+  // Values of scene section `section` derived while the run was built (the body's width, a
+  // clock a variant keeps), which the resolved scene records over the values read; merged key
+  // by key with earlier ones.
+  void resolve(const std::string& section, const SectionValues& values);
 
   const std::vector<StepCounter>& counters() const { return counters_; }
   const std::vector<ElementGroup>& groups() const { return groups_; }
+  const std::vector<FrameAttribute>& frameAttributes() const { return attributes_; }
+  const std::map<std::string, SectionValues>& resolved() const { return resolved_; }
   const StepCounter* findCounter(std::string_view name) const;
   const ElementGroup* findGroup(std::string_view name) const;
 
  private:
   std::vector<StepCounter> counters_;
   std::vector<ElementGroup> groups_;
+  std::vector<FrameAttribute> attributes_;
+  std::map<std::string, SectionValues> resolved_;
 };
 
 // The column called `name` of a stored group, or throws std::invalid_argument naming it. For the

@@ -24,6 +24,7 @@ std::string choiceList(const std::vector<std::string>& choices) {
 }  // namespace
 
 std::string sectionReference(const std::vector<SceneSection>& sections) {
+  using Kind = SectionParameter::Kind;
   std::ostringstream md;
   for (const SceneSection& s : sections) {
     md << "## " << s.name << "\n\n"
@@ -31,11 +32,33 @@ std::string sectionReference(const std::vector<SceneSection>& sections) {
        << "| key | type | range | default | unit | meaning | source |\n"
        << "|---|---|---|---|---|---|---|\n";
     for (const SectionParameter& p : s.parameters) {
-      const bool number = p.kind == SectionParameter::Kind::kNumber;
-      md << "| `" << p.name << "` | " << (number ? "number" : "choice") << " | "
-         << cell(number ? p.range.describe() : choiceList(p.choices)) << " | "
-         << (number ? formatNumber(p.default_number) : "`" + p.default_choice + "`") << " | "
-         << cell(p.unit) << " | " << cell(p.meaning) << " | " << cell(p.source) << " |\n";
+      std::string type, range, fallback;
+      switch (p.kind) {
+        case Kind::kNumber:
+        case Kind::kInteger:
+          type = p.kind == Kind::kNumber ? "number" : "integer";
+          range = p.range.describe();
+          fallback = formatNumber(p.default_number);
+          break;
+        case Kind::kBoolean:
+          type = "boolean";
+          range = "`true` | `false`";
+          fallback = p.default_boolean ? "`true`" : "`false`";
+          break;
+        case Kind::kChoice:
+          type = "choice";
+          range = choiceList(p.choices);
+          fallback = "`" + p.default_choice + "`";
+          break;
+      }
+      if (!p.derived_default.empty()) fallback = "derived: " + p.derived_default;
+      std::string meaning = p.meaning;
+      if (!p.old_name.empty())
+        meaning += " (formerly `" + p.old_name +
+                   "`, still read with a notice; both at once are "
+                   "refused)";
+      md << "| `" << p.name << "` | " << type << " | " << cell(range) << " | " << cell(fallback)
+         << " | " << cell(p.unit) << " | " << cell(meaning) << " | " << cell(p.source) << " |\n";
     }
     md << "\n";
   }

@@ -7,28 +7,34 @@
 #include "variants/vorticity_confinement_pipeline.h"
 #include "variants/wake_pipelines.h"
 #include "variants/wcsph_stages.h"
+#include "wake/wake_section.h"
 
 namespace wake {
 
 VariantRegistry makeDefaultRegistry() {
   const SceneSection surface_tension = surfaceTensionSection().section();
+  const SceneSection wake_section = wakeSection().section();
   VariantRegistry r;
   r.add({"wcsph", "WCSPH",
          "weakly compressible SPH (Becker & Teschner 2007) with Akinci 2012 boundaries",
          makeWcsphPipeline});
-  r.add({"vortex_particle", "vortex particle method",
+  r.add({"vortex_particle",
+         "vortex particle method",
          "WCSPH + vortex particles (Shao et al. 2013, RECONSTRUCTED: its formulas were not "
          "available; assumptions in solvers/wake/vortex_particle_stages.h)",
-         makeVortexParticlePipeline});
-  r.add({"filament", "filaments, no surface tension",
+         makeVortexParticlePipeline,
+         {wake_section}});
+  r.add({"filament",
+         "filaments, no surface tension",
          "WCSPH + vortex filament wake synthesis (Liao et al.), the paper's variant without "
          "surface tension",
-         makeFilamentPipeline});
+         makeFilamentPipeline,
+         {wake_section}});
   r.add({"filament_st",
          "filaments + surface tension",
          "WCSPH + vortex filament wake synthesis + CSF surface tension, the paper's full method",
          makeFilamentSurfaceTensionPipeline,
-         {surface_tension}});
+         {wake_section, surface_tension}});
   r.add({"wcsph_st",
          "WCSPH + surface tension",
          "WCSPH + CSF surface tension, the surface tension stage of the filament_st variant",

@@ -40,6 +40,9 @@ Pipeline makeVortexParticlePipeline(SimulationState& state) {
   if (ws.parameters.emission == WakeParameters::Emission::kShedding) {
     ws.parameters.emission_frequency = ws.parameters.vortex_emission_frequency;
     ws.next_emission_time = 1.0 / ws.parameters.emission_frequency;
+    SectionValues clock;
+    clock.numbers["emission_frequency"] = ws.parameters.emission_frequency;
+    state.fields.resolve("wake", clock);
   }
   return build(state, false, makeVortexParticleStages());
 }

@@ -16,6 +16,7 @@ add_library(wake_synthesis STATIC
   grid_interpolated_field.cpp
   vortex_particle_stages.cpp
   wake_outputs.cpp
+  wake_section.cpp
 )
 target_link_libraries(wake_synthesis PUBLIC wake_core wake_vortex OpenMP::OpenMP_CXX)
 target_compile_options(wake_synthesis PRIVATE -fno-math-errno)

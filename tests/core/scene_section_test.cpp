@@ -43,7 +43,7 @@ TEST(SceneSection, DefaultsAreTheStructsAndValuesBuildIt) {
   v.numbers = {{"gain", 1.5}, {"length", 0.0}};
   v.choices = {{"mode", "fast"}};
   StateComponents c;
-  const SectionValues held = s.store(v, sph, c);
+  const SectionValues held = s.store(v, {sph, 0.1, {}}, c);
   ASSERT_NE(c.find<Knobs>(), nullptr);
   EXPECT_EQ(c.find<Knobs>()->gain, 1.5);
   EXPECT_EQ(c.find<Knobs>()->mode, Knobs::Mode::kFast);
@@ -52,7 +52,7 @@ TEST(SceneSection, DefaultsAreTheStructsAndValuesBuildIt) {
   EXPECT_EQ(held.choices.at("mode"), "fast");
 
   v.numbers["length"] = 3.0;  // given: the hook leaves it
-  s.store(v, sph, c);
+  s.store(v, {sph, 0.1, {}}, c);
   EXPECT_EQ(c.find<Knobs>()->length, 3.0);
 }
 
@@ -69,9 +69,80 @@ TEST(SceneSection, CheckRefusesAStructOutsideItsRangesNamingTheKey) {
 }
 
 TEST(SceneSection, ADefaultOutsideItsRangeIsADeclarationError) {
-  EXPECT_THROW(SectionDeclaration<Knobs>("bad", "").number("gain", &Knobs::gain,
-                                                           Range::closed(1.0, 2.0), "1", ""),
+  EXPECT_THROW(SectionDeclaration<Knobs>("bad", "")
+                   .number("gain", &Knobs::gain, Range::closed(1.0, 2.0), "1", "")
+                   .section(),
                std::logic_error);
+  // A derived default may lie outside: the hook sets the value.
+  EXPECT_NO_THROW(SectionDeclaration<Knobs>("ok", "")
+                      .number("gain", &Knobs::gain, Range::closed(1.0, 2.0), "1", "")
+                      .derivedAs("twice the spacing")
+                      .section());
+}
+
+// Integers, booleans, keys with a derived default (absent: the hook decides, with the rest of the
+// scene), a renamed key, and a hook that refuses values that do not fit together, naming the key.
+struct Gears {
+  int passes = 2;
+  bool fast_path = false;
+  double width = 0.0;  // derived: twice the obstacle spacing
+  double speed = 0.0;  // v0's magnitude, from the scene
+};
+
+SectionDeclaration<Gears> gears() {
+  return SectionDeclaration<Gears>("gears", "read by no variant")
+      .integer("passes", &Gears::passes, Range::closed(1, 9), "1", "how many")
+      .boolean("fast_path", &Gears::fast_path, "take the short cut")
+      .number("width", &Gears::width, Range::positive(), "m", "how wide")
+      .derivedAs("twice the obstacle spacing")
+      .formerly("breadth")
+      .derivedFromScene([](Gears& g, const SectionValues& in, const SectionContext& scene) {
+        if (!in.has("width")) g.width = 2.0 * scene.obstacle_spacing;
+        if (g.fast_path && g.passes > 1) throw SectionError("passes", "must be 1 with fast_path");
+        g.speed = norm(scene.flow_velocity);
+      });
+}
+
+TEST(SceneSection, IntegersBooleansAndDerivedDefaultsFollowTheScene) {
+  const SceneSection s = gears().section();
+  EXPECT_EQ(s.parameters[0].kind, SectionParameter::Kind::kInteger);
+  EXPECT_EQ(s.parameters[1].kind, SectionParameter::Kind::kBoolean);
+  EXPECT_EQ(s.parameters[2].old_name, "breadth");
+  const SectionContext scene{SphParameters{}, 0.05, {3.0, 4.0, 0.0}};
+  StateComponents c;
+  SectionValues v;
+  v.numbers = {{"passes", 3}};
+  v.booleans = {{"fast_path", false}};
+  v.given = {"passes"};
+  SectionValues held = s.store(v, scene, c);
+  EXPECT_EQ(c.find<Gears>()->passes, 3);
+  EXPECT_DOUBLE_EQ(c.find<Gears>()->width, 0.1);  // absent: from the obstacle spacing
+  EXPECT_DOUBLE_EQ(c.find<Gears>()->speed, 5.0);
+  EXPECT_DOUBLE_EQ(held.numbers.at("width"), 0.1);
+  EXPECT_EQ(held.booleans.at("fast_path"), false);
+
+  v.numbers["width"] = 0.7;
+  v.given.insert("width");
+  s.store(v, scene, c);
+  EXPECT_DOUBLE_EQ(c.find<Gears>()->width, 0.7);  // given: kept
+
+  v.booleans["fast_path"] = true;
+  try {
+    s.store(v, scene, c);
+    FAIL() << "accepted fast_path with 3 passes";
+  } catch (const SectionError& e) {
+    EXPECT_EQ(e.key, "passes");
+    EXPECT_EQ(std::string(e.what()), "must be 1 with fast_path");
+  }
+
+  const std::string md = sectionReference({s});
+  EXPECT_NE(md.find("| `passes` | integer | [1, 9] | 2 | 1 | how many |  |"), std::string::npos);
+  EXPECT_NE(
+      md.find("| `fast_path` | boolean | `true` \\| `false` | `false` |  | take the short cut |"),
+      std::string::npos);
+  EXPECT_NE(md.find("| `width` | number | (0, inf) | derived: twice the obstacle spacing | m | how "
+                    "wide (formerly `breadth`"),
+            std::string::npos);
 }
 
 TEST(SceneSection, ReferenceHasOneRowPerKeyWithCellsEscaped) {

@@ -253,9 +253,10 @@ TEST(OwnVariant, VariantsShareASectionByNameAndMayNotRedeclareIt) {
   const std::vector<SceneSection> all = makeDefaultRegistry().sections();
   std::vector<std::string> names;
   for (const SceneSection& s : all) names.push_back(s.name);
-  // wcsph_st and filament_st both read surface_tension: listed once.
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"surface_tension", "vorticity_confinement", "micropolar"}));
+  // wcsph_st and filament_st both read surface_tension, the three wake variants wake: each
+  // listed once.
+  EXPECT_EQ(names, (std::vector<std::string>{"wake", "surface_tension", "vorticity_confinement",
+                                             "micropolar"}));
   VariantRegistry r = registryWithAging();
   SectionDeclaration<AgingParameters> other("aging", "another");
   other.number("increment", &AgingParameters::increment, Range::positive(), "steps", "");

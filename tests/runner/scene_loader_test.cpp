@@ -8,6 +8,7 @@
 #include "runner/scene_config.h"
 #include "runner/scene_error.h"
 #include "scene_paths.h"
+#include "wake/wake_parameters.h"
 
 namespace wake {
 namespace {
@@ -180,12 +181,12 @@ TEST(SceneLoader, RenamedKeyIsReadUnderItsNewNameWithANotice) {
   nlohmann::json doc = minimalScene();
   doc["wake"] = {{"node_offset", 0.05}};
   SceneConfig s = parseScene(doc, "scene.json");
-  EXPECT_DOUBLE_EQ(s.wake.node_offset, 0.05);
+  EXPECT_DOUBLE_EQ(s.section<WakeParameters>().node_offset, 0.05);
   EXPECT_TRUE(s.notices.empty());
 
   doc["wake"] = {{"vertex_offset", 0.05}};
   s = parseScene(doc, "scene.json");
-  EXPECT_DOUBLE_EQ(s.wake.node_offset, 0.05);
+  EXPECT_DOUBLE_EQ(s.section<WakeParameters>().node_offset, 0.05);
   ASSERT_EQ(s.notices.size(), 1u);
   EXPECT_NE(s.notices[0].find("scene.json"), std::string::npos) << s.notices[0];
   EXPECT_NE(s.notices[0].find("'wake.vertex_offset' is deprecated"), std::string::npos)
@@ -337,7 +338,7 @@ TEST(SceneLoader, OverridesReplaceSingleValuesBeforeReading) {
       path, {"fluid.viscosity_alpha=0.02", "wake.emission=sections", "time.end_time=3"});
   EXPECT_EQ(s.sph.viscosity_alpha, 0.02);
   EXPECT_EQ(s.end_time, 3.0);
-  EXPECT_EQ(s.wake.emission, WakeParameters::Emission::kSections);
+  EXPECT_EQ(s.section<WakeParameters>().emission, WakeParameters::Emission::kSections);
   EXPECT_EQ(s.resolved["fluid"]["viscosity_alpha"], 0.02);
   EXPECT_EQ(s.document["wake"]["emission"], "sections");
   const SceneConfig nested = loadSceneFile(path, {"faults.max_speed=40"});

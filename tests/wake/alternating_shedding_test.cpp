@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "../runner/scene_paths.h"
 #include "runner/scene_config.h"
@@ -19,6 +21,7 @@
 #include "variants/variant_registry.h"
 #include "vortex/biot_savart.h"
 #include "wake/strouhal_relation.h"
+#include "wake/wake_parameters.h"
 #include "wake/wake_state.h"
 
 namespace wake {
@@ -50,6 +53,48 @@ TEST(AlternatingShedding, FrequencyAndLengthsDerivedFromTheSampledBody) {
   EXPECT_DOUBLE_EQ(recorded["body_width"].get<double>(), w.body_width);
   EXPECT_DOUBLE_EQ(recorded["emission_frequency"].get<double>(), w.emission_frequency);
   EXPECT_DOUBLE_EQ(wakeState(sim.state()).next_emission_time, 1.0 / w.emission_frequency);
+}
+
+// The wake section prepares every run of its scene, whatever the variant (core/scene_section.h
+// prepare): plain WCSPH on the shedding cylinder gets the same D, resolved keys and Cv corners in
+// its frames as the filament run, so the variants of one scene are measured in one region.
+TEST(AlternatingShedding, EveryVariantOfTheSceneGetsTheSameRegionAndBody) {
+  const SceneConfig scene = sheddingCylinder();
+  Simulation filaments(scene, "filament", makeDefaultRegistry(), 1);
+  Simulation plain(scene, "wcsph", makeDefaultRegistry(), 1);
+  for (const char* key : {"body_width", "nominal_reynolds", "strouhal", "region_margin"})
+    EXPECT_EQ(plain.scene().resolved["wake"][key], filaments.scene().resolved["wake"][key]) << key;
+  const auto corners = [](const Simulation& sim) {
+    std::vector<std::vector<double>> out;
+    for (const FrameAttribute& a : sim.state().fields.frameAttributes())
+      out.push_back(a.value(sim.state()));
+    return out;
+  };
+  const auto plain_corners = corners(plain);
+  ASSERT_EQ(plain_corners.size(), 2u);  // wake_region_min, wake_region_max
+  EXPECT_EQ(plain_corners, corners(filaments));
+  EXPECT_EQ(plain_corners[0].size(), 3u);
+  EXPECT_LT(plain_corners[0][0], plain_corners[1][0]);
+}
+
+// Keys only the shedding mode reads are refused in the sections mode, naming the key (rather
+// than ignored).
+TEST(AlternatingShedding, SheddingKeysAreRefusedInTheSectionsMode) {
+  for (const char* key : {"strouhal", "shed_core_ratio", "shed_columns"}) {
+    nlohmann::json doc = test::sceneDocument("cylinder_static_quick");
+    doc["wake"]["emission"] = "sections";
+    doc["wake"].erase("strouhal");
+    doc["wake"][key] =
+        std::string(key) == "shed_columns" ? nlohmann::json(false) : nlohmann::json(0.3);
+    try {
+      parseScene(doc, "sections.json");
+      ADD_FAILURE() << "accepted wake." << key << " in the sections mode";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("wake." + std::string(key)), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("shedding"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(AlternatingShedding, EmissionFrequencyIsRejectedWhereItIsDerived) {
@@ -142,7 +187,8 @@ TEST(AlternatingShedding, VortexParticleBaselineKeepsItsOwnClock) {
   EXPECT_EQ(emitting_steps, 2u);  // events at 0.2 s and 0.4 s, none from the street's 1.59 s
   nlohmann::json doc = sheddingDocument();
   doc["wake"]["vortex_emission_frequency"] = 2.0;
-  EXPECT_DOUBLE_EQ(parseScene(doc, "x.json").wake.vortex_emission_frequency, 2.0);
+  EXPECT_DOUBLE_EQ(parseScene(doc, "x.json").section<WakeParameters>().vortex_emission_frequency,
+                   2.0);
   doc["wake"].erase("strouhal");
   doc["wake"]["emission"] = "sections";
   try {

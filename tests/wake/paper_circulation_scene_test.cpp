@@ -79,7 +79,7 @@ TEST(PaperCirculationScene, AsPrintedFaultsAtTheFirstEvent) {
 // 4.6 m/s over the whole 16 s.
 TEST(PaperCirculationScene, LimitedCoreSpeedRunsPastTheFirstEvents) {
   const SceneConfig scene = paperAsPrinted(-1.0);
-  const WakeParameters& w = scene.wake;
+  const WakeParameters& w = scene.section<WakeParameters>();
   ASSERT_EQ(w.paper_core_speed, 0.1);
   const double limit = coreSpeedCirculation(w.core_radius, 0.1 * norm(w.flow_velocity));
   EXPECT_NEAR(limit, 4.0 * std::numbers::pi * 0.25 * 0.15, 1e-12);

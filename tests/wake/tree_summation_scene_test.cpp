@@ -17,6 +17,7 @@
 #include "vortex/biot_savart.h"
 #include "vortex/vortex_particle_dynamics.h"
 #include "wake/filament_wake_stages.h"
+#include "wake/wake_parameters.h"
 #include "wake/wake_state.h"
 
 namespace wake {
@@ -94,7 +95,7 @@ TEST(TreeSummationOnWake, VortexParticleFieldAgreesWithDirectSum) {
 // which differs from the direct one.
 TEST(TreeSummationOnWake, SceneKeySelectsTheTree) {
   const SceneConfig scene = quickCylinder(0.5);
-  EXPECT_EQ(scene.wake.opening_angle, 0.5);
+  EXPECT_EQ(scene.section<WakeParameters>().opening_angle, 0.5);
   EXPECT_EQ(scene.resolved["wake"]["opening_angle"], 0.5);
   Simulation sim(scene, "filament", makeDefaultRegistry(), 2);
   SimulationState& s = sim.state();

@@ -21,6 +21,7 @@
 #include "vortex/vortex_particle_method.h"
 #include "wake/filament_emission.h"
 #include "wake/vortex_particle_stages.h"
+#include "wake/wake_parameters.h"
 #include "wake/wake_state.h"
 
 namespace wake {
@@ -146,8 +147,9 @@ TEST(VortexParticleStage, FullMethodKeysAreReadAndRecorded) {
   doc["wake"]["vortex_particle_method"] = "full";
   doc["wake"]["vortex_viscosity"] = 0.002;
   const SceneConfig full = parseScene(doc, "c.json");
-  EXPECT_EQ(full.wake.vortex_particle_method, WakeParameters::VortexParticleMethod::kFull);
-  EXPECT_EQ(full.wake.vortex_viscosity, 0.002);
+  EXPECT_EQ(full.section<WakeParameters>().vortex_particle_method,
+            WakeParameters::VortexParticleMethod::kFull);
+  EXPECT_EQ(full.section<WakeParameters>().vortex_viscosity, 0.002);
   doc["wake"]["vortex_particle_method"] = "fully";
   try {
     parseScene(doc, "c.json");
