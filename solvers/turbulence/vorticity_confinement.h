@@ -31,6 +31,10 @@ struct SimulationState;
 struct VorticityConfinementField {
   std::vector<Vec3> vorticity;     // omega_i, 1/s
   std::vector<Vec3> acceleration;  // the confinement's own a_i, m/s^2
+  // The stage's scratch: V_j W'(r_ij) / r_ij (1/m) of every listed pair, at the pair's position
+  // in the liquid neighbour lists, from the omega pass, so that the eta pass evaluates no kernel
+  // (8 B per pair; what it saves: docs/performance.md "Stage shares").
+  std::vector<double> pair_weight;
 };
 
 // omega_i of every liquid particle into `vorticity` (resized). Needs this step's liquid

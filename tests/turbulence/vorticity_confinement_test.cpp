@@ -125,6 +125,30 @@ TEST(VorticityConfinement, LambOseenVortexMatchesTheClosedForm) {
   EXPECT_GT(fine.power, 0.0);
 }
 
+// The stage keeps each pair's kernel factor from the omega pass for the eta pass: its omega and
+// acceleration equal the two public passes' (which evaluate the kernel in both) bit for bit.
+TEST(VorticityConfinement, TheStageEqualsThePublicPassesExactly) {
+  auto s = lattice(8, 8, [](Vec3 x) {
+    const double r2 = x.x * x.x + x.y * x.y + 0.01;
+    return Vec3{-x.y, x.x, 0.2 * x.x * x.y} * (1.0 - std::exp(-r2)) / r2;
+  });
+  VorticityConfinementField passes;
+  computeVorticity(*s, passes.vorticity);
+  computeConfinement(*s, 0.7, passes);
+  auto field = std::make_shared<VorticityConfinementField>();
+  makeVorticityConfinementStage({0.7}, field).run(*s);
+  EXPECT_EQ(field->pair_weight.size(), s->liquid_neighbours.totalPairs());
+  std::size_t pushed = 0;
+  for (std::size_t i = 0; i < s->liquid.size(); ++i) {
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(field->vorticity[i][a], passes.vorticity[i][a]) << i;
+      ASSERT_EQ(field->acceleration[i][a], passes.acceleration[i][a]) << i;
+    }
+    if (norm(passes.acceleration[i]) > 0.0) ++pushed;
+  }
+  EXPECT_GT(pushed, s->liquid.size() / 2);  // the comparison is not of zeros
+}
+
 TEST(VorticityConfinement, RejectsABadEpsilonAndAMissingVorticity) {
   auto s = lattice(2, 2, [](Vec3) { return Vec3{}; });
   VorticityConfinementField field;
