@@ -1,3 +1,4 @@
+add_subdirectory(scene)
 add_subdirectory(runner)
 if(WAKE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "resting_block.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "turbulence/micropolar.h"
 #include "variants/variant_registry.h"
 #include "vortex/velocity_gradient.h"

@@ -13,8 +13,8 @@
 
 #include "core/radius_scan.h"
 #include "resting_block.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "sph/akinci_boundary.h"
 #include "sph/neighbour_update.h"
 #include "sph/pressure_viscosity_forces.h"

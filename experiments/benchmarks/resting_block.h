@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "variants/variant_registry.h"
 
 namespace wake::bench {

@@ -32,12 +32,12 @@
 #include "core/timing_column.h"
 #include "runner/hdf5_output.h"
 #include "runner/run_loop.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "sph/energy_budget.h"
 #include "sph/time_step_control.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
-#include "wake/wake_state.h"
 
 namespace py = pybind11;
 

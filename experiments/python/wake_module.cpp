@@ -8,7 +8,7 @@
 
 #include "bindings.h"
 #include "core/fault_check.h"
-#include "runner/scene_error.h"
+#include "scene/scene_error.h"
 #include "sph/time_step_control.h"
 #include "variants/variant_registry.h"
 

@@ -21,7 +21,7 @@
 //                          obstacles also boundary_positions (B, 3), boundary_velocities (B, 3);
 //                          with obstacles attrs wake_region_min, wake_region_max (3,) m: Cv, the
 //                          same box for every variant; then the element groups the variant
-//                          declares (core/field_table.h; wake/wake_outputs.h): wake variants
+//                          declares (core/field_table.h; synthesis/wake_outputs.h): wake variants
 //                          separation_points (P,) uint32 in the frame group, the boundary rows
 //                          with Re_i > Re0 in the frame's step; filament variants group
 //                          filaments with nodes (M, 3) m, segment_enabled (M,) uint8, first

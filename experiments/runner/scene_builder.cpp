@@ -9,7 +9,7 @@
 
 #include "mesh/cylinder_mesh.h"
 #include "mesh/mesh_sampler.h"
-#include "runner/scene_error.h"
+#include "scene/scene_error.h"
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"
 #include "sph/tait_equation_of_state.h"

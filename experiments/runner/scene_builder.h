@@ -6,7 +6,7 @@
 
 #include "core/simulation_state.h"
 #include "mesh/mesh_sampler.h"
-#include "runner/scene_config.h"
+#include "scene/scene_config.h"
 
 namespace wake {
 

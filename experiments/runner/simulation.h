@@ -12,7 +12,7 @@
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
-#include "runner/scene_config.h"
+#include "scene/scene_config.h"
 #include "sph/start_relaxation.h"
 #include "variants/variant_registry.h"
 

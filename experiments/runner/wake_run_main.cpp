@@ -21,13 +21,13 @@
 #include "core/memory_footprint.h"
 #include "runner/checkpoint.h"
 #include "runner/hdf5_output.h"
-#include "runner/json_reader.h"
 #include "runner/output_paths.h"
 #include "runner/run_loop.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
 #include "runner/writer_lock.h"
+#include "scene/json_reader.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "variants/variant_registry.h"
 
 namespace {

@@ -69,7 +69,7 @@ struct SimulationState {
   SmoothingKernel kernel;
   Domain domain;
   // The tank's inner faces (m); an open face (inflow, outflow, the top) lies at infinity. Filament
-  // nodes are kept inside it (wake/solid_constraint.h). Default: no walls.
+  // nodes are kept inside it (synthesis/solid_constraint.h). Default: no walls.
   Domain tank_interior{
       {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
        -std::numeric_limits<double>::infinity()},
@@ -88,7 +88,7 @@ struct SimulationState {
   std::optional<ChannelFlow> channel;     // open-channel inflow/outflow, if the scene has one
 
   // What the stages above the SPH keep here without the core knowing their types: the wake's
-  // elements and parameters (wake/wake_state.h), the surface tension stage's counters.
+  // elements and parameters (synthesis/wake_state.h), the surface tension stage's counters.
   StateComponents components;
   // What the variant writes besides the liquid's fields: its per-step counters and per-frame
   // element groups, declared by its pipeline factory (core/field_table.h).

@@ -1,5 +1,5 @@
 // State that the stages above the SPH core keep in SimulationState without the core knowing its
-// type: the wake's elements and parameters (wake/wake_state.h), the surface tension stage's
+// type: the wake's elements and parameters (synthesis/wake_state.h), the surface tension stage's
 // counters (surface/surface_tension_field.h), and whatever a new variant needs. One value per
 // type, created on first use; copying the state copies every component (a deep copy, so that a
 // copied state, e.g. a test's "before", does not share elements with the original).

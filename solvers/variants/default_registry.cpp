@@ -1,4 +1,5 @@
 #include "surface/surface_tension_section.h"
+#include "synthesis/wake_section.h"
 #include "turbulence/micropolar_section.h"
 #include "turbulence/vorticity_confinement_section.h"
 #include "variants/micropolar_pipeline.h"
@@ -7,7 +8,6 @@
 #include "variants/vorticity_confinement_pipeline.h"
 #include "variants/wake_pipelines.h"
 #include "variants/wcsph_stages.h"
-#include "wake/wake_section.h"
 
 namespace wake {
 
@@ -21,7 +21,7 @@ VariantRegistry makeDefaultRegistry() {
   r.add({"vortex_particle",
          "vortex particle method",
          "WCSPH + vortex particles (Shao et al. 2013, RECONSTRUCTED: its formulas were not "
-         "available; assumptions in solvers/wake/vortex_particle_stages.h)",
+         "available; assumptions in solvers/synthesis/vortex_particle_stages.h)",
          makeVortexParticlePipeline,
          {wake_section}});
   r.add({"filament",

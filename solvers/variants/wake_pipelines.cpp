@@ -1,18 +1,18 @@
 #include "variants/wake_pipelines.h"
 
 #include "core/simulation_state.h"
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/vortex_particle_stages.h"
+#include "synthesis/wake_state.h"
 #include "variants/surface_tension_pipeline.h"
 #include "variants/wcsph_stages.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/vortex_particle_stages.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {
 
 // Every wake variant's step: the SPH forces (and CSF if asked), the wake method's synthesis, the
 // time step, then the method's advection inside the integration stages. What it writes is
-// declared first (wake/wake_outputs.h).
+// declared first (synthesis/wake_outputs.h).
 Pipeline build(SimulationState& state, bool surface_tension, WakeStages wake) {
   Pipeline p;
   declareWakeOutputs(state, wake.elements);

@@ -12,8 +12,8 @@ struct SimulationState;
 
 Pipeline makeFilamentPipeline(SimulationState& state);
 Pipeline makeFilamentSurfaceTensionPipeline(SimulationState& state);
-// The vortex particle baseline (Shao et al. 2013, reconstructed; wake/vortex_particle_stages.h),
-// in the same slots as the filament stages.
+// The vortex particle baseline (Shao et al. 2013, reconstructed;
+// synthesis/vortex_particle_stages.h), in the same slots as the filament stages.
 Pipeline makeVortexParticlePipeline(SimulationState& state);
 
 }  // namespace wake

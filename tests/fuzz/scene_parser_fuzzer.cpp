@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "runner/json_reader.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
+#include "scene/json_reader.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // As loadSceneFile reads a file: the same checked parser, then the scene's validation.

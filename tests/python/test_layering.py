@@ -96,7 +96,7 @@ def test_the_checker_finds_a_missing_link(tmp_path):
 # The runner reaches the variants only through the registry (variants/) and what they declare on
 # the state (core/: fields, frame attributes, scene sections); the generated wake/build_info.h is
 # the build's, not the wake's.
-VARIANT_FOLDERS = ("wake", "turbulence", "surface", "vortex")
+VARIANT_FOLDERS = ("synthesis", "turbulence", "surface", "vortex")
 
 
 def runner_includes_of_variants(root: Path) -> list:
@@ -112,5 +112,5 @@ def test_the_runner_names_no_variant_physics(tmp_path):
     assert runner_includes_of_variants(ROOT) == []
     runner = tmp_path / "experiments" / "runner"
     runner.mkdir(parents=True)
-    (runner / "simulation.cpp").write_text('#include "wake/build_info.h"\n#include "wake/wake_state.h"\n')
-    assert runner_includes_of_variants(tmp_path) == ["simulation.cpp includes wake/wake_state.h"]
+    (runner / "simulation.cpp").write_text('#include "wake/build_info.h"\n#include "synthesis/wake_state.h"\n')
+    assert runner_includes_of_variants(tmp_path) == ["simulation.cpp includes synthesis/wake_state.h"]

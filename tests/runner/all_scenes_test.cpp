@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "variants/variant_registry.h"
 

@@ -11,8 +11,8 @@
 
 #include "runner/hdf5_output.h"
 #include "runner/run_loop.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "variants/variant_registry.h"
 

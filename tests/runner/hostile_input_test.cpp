@@ -14,13 +14,13 @@
 #include "core/fault_check.h"
 #include "runner/checkpoint.h"
 #include "runner/hdf5_output.h"
-#include "runner/json_reader.h"
 #include "runner/output_paths.h"
 #include "runner/run_loop.h"
 #include "runner/scene_builder.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
+#include "scene/json_reader.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "variants/variant_registry.h"
 
 namespace wake {

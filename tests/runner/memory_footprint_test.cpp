@@ -7,8 +7,8 @@
 #include <string>
 
 #include "core/memory_footprint.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "variants/variant_registry.h"
 

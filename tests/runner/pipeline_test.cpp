@@ -3,8 +3,8 @@
 
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "variants/variant_registry.h"
 

@@ -4,11 +4,11 @@
 #include <string>
 #include <utility>
 
-#include "runner/json_reader.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
+#include "scene/json_reader.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "scene_paths.h"
-#include "wake/wake_parameters.h"
+#include "synthesis/wake_parameters.h"
 
 namespace wake {
 namespace {

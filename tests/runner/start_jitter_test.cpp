@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "runner/scene_builder.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "scene_paths.h"
 
 namespace wake {

@@ -9,12 +9,12 @@
 #include <string>
 
 #include "core/fault_check.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "sph/time_step_control.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

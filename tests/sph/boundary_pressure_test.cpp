@@ -10,8 +10,8 @@
 
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "sph/akinci_boundary.h"
 #include "sph/boundary_pressure.h"

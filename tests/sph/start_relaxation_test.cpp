@@ -7,9 +7,9 @@
 
 #include "core/simulation_state.h"
 #include "runner/scene_builder.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "scene_paths.h"
 #include "sph/energy_budget.h"
 #include "sph/start_relaxation.h"

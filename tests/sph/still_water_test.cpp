@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "sph/energy_budget.h"
 #include "variants/variant_registry.h"

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "surface/surface_tension_parameters.h"
 #include "variants/variant_registry.h"
 

@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string>
 
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 #include "swirl_scene.h"
 #include "turbulence/vorticity_confinement_parameters.h"
 #include "variants/variant_registry.h"

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "variants/variant_registry.h"
 #include "vortex/separation_detection.h"
 

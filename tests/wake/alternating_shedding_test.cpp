@@ -1,11 +1,11 @@
-// The shedding mode (wake/alternating_shedding.h) on the static cylinder channel
+// The shedding mode (synthesis/alternating_shedding.h) on the static cylinder channel
 // (cylinder_static_quick: D = 1 m, v0 = 1.5 m/s, 1.5 m deep), with Re0 lowered to 500 so that
 // both shoulders separate from the start and St raised to 0.6 so that events come every 0.56 s:
 // D and f derived from the sampled cylinder and recorded; one event sheds one vertical line per
 // side chosen, from the floor to the surface, one shed core off the shoulder, with the
 // circulation U_e^2 / (2 f) of the separation point an independent search picks, its vorticity
 // in the shear layer's sense; events alternate sides.
-#include "wake/alternating_shedding.h"
+#include "synthesis/alternating_shedding.h"
 
 #include <gtest/gtest.h>
 
@@ -15,14 +15,14 @@
 #include <vector>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
+#include "synthesis/strouhal_relation.h"
+#include "synthesis/wake_parameters.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
 #include "vortex/biot_savart.h"
-#include "wake/strouhal_relation.h"
-#include "wake/wake_parameters.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

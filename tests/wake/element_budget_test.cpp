@@ -7,10 +7,10 @@
 #include <numbers>
 #include <vector>
 
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/vortex_particle_stages.h"
 #include "vortex/filament_set.h"
 #include "vortex/vortex_particles.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/vortex_particle_stages.h"
 
 namespace wake {
 namespace {

@@ -11,11 +11,11 @@
 
 #include "../runner/scene_paths.h"
 #include "core/induced_velocity.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
 #include "vortex/biot_savart.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

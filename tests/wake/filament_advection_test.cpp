@@ -12,9 +12,9 @@
 #include <numbers>
 
 #include "core/simulation_state.h"
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/wake_state.h"
 #include "vortex/biot_savart.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

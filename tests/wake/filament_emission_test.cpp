@@ -1,7 +1,7 @@
 // One filament per (obstacle, alpha-slab) and emission event (docs/method.md#filament-emission):
 // the largest Re_i wins its slab, ties go to the lower boundary slot, output in ascending
 // (obstacle, slab).
-#include "wake/filament_emission.h"
+#include "synthesis/filament_emission.h"
 
 #include <gtest/gtest.h>
 

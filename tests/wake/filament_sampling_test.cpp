@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "core/simulation_state.h"
+#include "synthesis/filament_emission.h"
+#include "synthesis/filament_sampling.h"
+#include "synthesis/wake_state.h"
 #include "vortex/separation_detection.h"
-#include "wake/filament_emission.h"
-#include "wake/filament_sampling.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

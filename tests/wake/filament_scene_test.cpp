@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

@@ -18,12 +18,12 @@
 
 #include "../runner/scene_paths.h"
 #include "core/simulation_state.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/induced_velocity_superposition.h"
 #include "variants/variant_registry.h"
 #include "variants/wcsph_stages.h"
 #include "vortex/biot_savart.h"
-#include "wake/induced_velocity_superposition.h"
 
 namespace wake {
 namespace {

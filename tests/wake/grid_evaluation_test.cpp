@@ -1,4 +1,4 @@
-// The lattice evaluation of an induced-velocity field (wake/grid_interpolated_field.h) against
+// The lattice evaluation of an induced-velocity field (synthesis/grid_interpolated_field.h) against
 // direct evaluation, on the field of a ring (R = 1 m, Gamma = 1 m^2/s, delta = 0.25 m, 64
 // segments) sampled at a cloud of points like the liquid around a wake: exact at lattice nodes,
 // second order in the lattice spacing, and the error at the spacings a scene would use (stated,
@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
+#include "synthesis/grid_interpolated_field.h"
 #include "vortex/biot_savart.h"
 #include "vortex/filament_set.h"
-#include "wake/grid_interpolated_field.h"
 
 namespace wake {
 namespace {

@@ -7,9 +7,9 @@
 #include <numbers>
 #include <vector>
 
+#include "synthesis/induced_velocity_superposition.h"
 #include "vortex/biot_savart.h"
 #include "vortex/filament_set.h"
-#include "wake/induced_velocity_superposition.h"
 
 namespace wake {
 namespace {

@@ -13,11 +13,11 @@
 #include <string>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/shed_circulation.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
-#include "wake/shed_circulation.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

@@ -13,8 +13,8 @@
 #include <random>
 #include <vector>
 
+#include "synthesis/filament_sampling.h"
 #include "vortex/filament_set.h"
-#include "wake/filament_sampling.h"
 
 namespace wake {
 namespace {

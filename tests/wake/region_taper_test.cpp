@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "wake/induced_velocity_superposition.h"
-#include "wake/wake_region.h"
+#include "synthesis/induced_velocity_superposition.h"
+#include "synthesis/wake_region.h"
 
 namespace wake {
 namespace {

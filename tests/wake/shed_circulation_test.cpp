@@ -1,6 +1,6 @@
 // Vorticity and circulation of a newly shed filament (paper Eqs. 6-7; docs/method_choices.md) on
 // numbers worked out by hand.
-#include "wake/shed_circulation.h"
+#include "synthesis/shed_circulation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Filament nodes and vortex particles are kept out of solids (wake/solid_constraint.h).
+// Filament nodes and vortex particles are kept out of solids (synthesis/solid_constraint.h).
 // Hand-built state: a tank floor at z =
 // 0 (walls only below, every other face open) and a vertical cylinder obstacle of radius R = 0.5 m
 // at the origin, sampled in rings of 64 every 0.05 m (spacing 0.049 m along a ring), liquid spacing
@@ -18,11 +18,11 @@
 
 #include "core/induced_velocity.h"
 #include "core/simulation_state.h"
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/solid_constraint.h"
+#include "synthesis/vortex_particle_stages.h"
+#include "synthesis/wake_state.h"
 #include "vortex/filament_set.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/solid_constraint.h"
-#include "wake/vortex_particle_stages.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

@@ -1,8 +1,8 @@
-// The cylinder's St(Re) (wake/strouhal_relation.h) against its sources' own formulas at points
+// The cylinder's St(Re) (synthesis/strouhal_relation.h) against its sources' own formulas at points
 // inside each range, continuity where the ranges meet, and an independent fit: Williamson 1988
 // (Phys. Fluids 31, 2742), St = -3.3265 / Re + 0.1816 + 1.6e-4 Re for 49 < Re < 178, which
 // Roshko's laminar fit must match within his measurements' scatter (0.005).
-#include "wake/strouhal_relation.h"
+#include "synthesis/strouhal_relation.h"
 
 #include <gtest/gtest.h>
 

@@ -11,14 +11,14 @@
 
 #include "../runner/scene_paths.h"
 #include "core/induced_velocity.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/filament_wake_stages.h"
+#include "synthesis/wake_parameters.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
 #include "vortex/biot_savart.h"
 #include "vortex/vortex_particle_dynamics.h"
-#include "wake/filament_wake_stages.h"
-#include "wake/wake_parameters.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

@@ -2,7 +2,7 @@
 // one emission event checked against a brute-force oracle (every separation point's nearest
 // liquid particle found by a loop over all liquid; the count of distinct ones, and the total
 // vortex strength sum_p omega_p V_p = sum_s Gamma_s l_s e_s of
-// docs/method.md#vortex-particle-method as assumed in wake/vortex_particle_stages.h), and the
+// docs/method.md#vortex-particle-method as assumed in synthesis/vortex_particle_stages.h), and the
 // emission clock over a run (elements only on the first step at or after each k / f).
 #include <gtest/gtest.h>
 
@@ -14,15 +14,15 @@
 #include <set>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/filament_emission.h"
+#include "synthesis/vortex_particle_stages.h"
+#include "synthesis/wake_parameters.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
 #include "vortex/separation_detection.h"
 #include "vortex/vortex_particle_method.h"
-#include "wake/filament_emission.h"
-#include "wake/vortex_particle_stages.h"
-#include "wake/wake_parameters.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

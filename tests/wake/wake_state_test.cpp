@@ -1,4 +1,4 @@
-// wake/wake_state.h: the wake lives in a component of the state, not in the core. A hand-built
+// synthesis/wake_state.h: the wake lives in a component of the state, not in the core. A hand-built
 // state has none until a wake stage asks for it (reading one through a const state throws); the
 // scene builder gives every run one, so plain WCSPH's output and checkpoint read an empty wake
 // with the scene's parameters, and the filament variant's elements are found there.
@@ -8,10 +8,10 @@
 #include <utility>
 
 #include "../runner/scene_paths.h"
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
+#include "synthesis/wake_state.h"
 #include "variants/variant_registry.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 namespace {

@@ -20,8 +20,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "variants/variant_registry.h"
 
 namespace wake {

@@ -33,8 +33,8 @@
 
 #include <string>
 
-#include "runner/scene_config.h"
 #include "runner/simulation.h"
+#include "scene/scene_config.h"
 #include "scene_paths.h"
 #include "variants/variant_registry.h"
 

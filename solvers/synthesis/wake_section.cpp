@@ -1,12 +1,12 @@
-#include "wake/wake_section.h"
+#include "synthesis/wake_section.h"
 
 #include <algorithm>
 #include <string>
 
 #include "core/simulation_state.h"
-#include "wake/alternating_shedding.h"
-#include "wake/wake_region.h"
-#include "wake/wake_state.h"
+#include "synthesis/alternating_shedding.h"
+#include "synthesis/wake_region.h"
+#include "synthesis/wake_state.h"
 
 namespace wake {
 namespace {
@@ -100,7 +100,8 @@ SectionDeclaration<WakeParameters> wakeSection() {
              "wake",
              "Optional; read by the wake variants (`filament`, `filament_st`, "
              "`vortex_particle`), which detect, emit and superpose under the same rules "
-             "(`solvers/wake/`). Cv's corners are written into every frame of every variant, so "
+             "(`solvers/synthesis/`). Cv's corners are written into every frame of every variant, "
+             "so "
              "that the variants of one scene are measured in the same region.")
       .choice("emission", &P::emission, {{"sections", E::kSections}, {"shedding", E::kShedding}},
               "how filaments are born: the paper's Fig. 3 sections, or a Karman street of "

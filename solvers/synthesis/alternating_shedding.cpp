@@ -1,4 +1,4 @@
-#include "wake/alternating_shedding.h"
+#include "synthesis/alternating_shedding.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "wake/filament_sampling.h"
-#include "wake/shed_circulation.h"
-#include "wake/strouhal_relation.h"
-#include "wake/wake_state.h"
+#include "synthesis/filament_sampling.h"
+#include "synthesis/shed_circulation.h"
+#include "synthesis/strouhal_relation.h"
+#include "synthesis/wake_state.h"
 
 namespace wake {
 

@@ -8,7 +8,7 @@
 #include "core/boundary_particles.h"
 #include "core/simulation_state.h"
 #include "core/vec3.h"
-#include "wake/wake_parameters.h"
+#include "synthesis/wake_parameters.h"
 
 namespace wake {
 

@@ -11,8 +11,8 @@
 
 #include "core/pipeline.h"
 #include "core/simulation_state.h"
+#include "synthesis/wake_outputs.h"
 #include "vortex/separation_detection.h"
-#include "wake/wake_outputs.h"
 
 namespace wake {
 

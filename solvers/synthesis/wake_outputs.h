@@ -9,11 +9,11 @@
 
 #include "core/field_table.h"
 #include "core/simulation_state.h"
-#include "wake/wake_state.h"
+#include "synthesis/wake_state.h"
 
 namespace wake {
 
-// The element model of a wake method (wake/wake_step.h's WakeStages says which it uses).
+// The element model of a wake method (synthesis/wake_step.h's WakeStages says which it uses).
 enum class WakeElements { kFilaments, kVortexParticles };
 
 // The step counters of a method's pipeline: the ones every wake method has (separation points,

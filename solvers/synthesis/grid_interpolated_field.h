@@ -6,7 +6,7 @@
 // tests/wake and reported in the README; "direct" evaluation stays the default.
 #pragma once
 
-#include "wake/induced_velocity_superposition.h"
+#include "synthesis/induced_velocity_superposition.h"
 
 namespace wake {
 

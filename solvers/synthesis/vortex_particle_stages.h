@@ -28,21 +28,21 @@
 //    bunny up in three steps without it), and decays with half-life wake.vortex_half_life (the
 //    artificial dissipation); particles leaving Cv or the liquid are removed, then the oldest
 //    beyond wake.element_budget.
-// The vortex particles live in the state's WakeState component (wake/wake_state.h), where the
+// The vortex particles live in the state's WakeState component (synthesis/wake_state.h), where the
 // output and the checkpoint read them.
 #pragma once
 
 #include <memory>
 
-#include "wake/wake_state.h"
-#include "wake/wake_step.h"
+#include "synthesis/wake_state.h"
+#include "synthesis/wake_step.h"
 
 namespace wake {
 
 WakeStages makeVortexParticleStages();
 
 // WakeParameters::element_budget for vortex particles (the filaments' overload is in
-// wake/filament_wake_stages.h): removes the oldest (lowest indices: they
+// synthesis/filament_wake_stages.h): removes the oldest (lowest indices: they
 // are appended in emission order and removals keep it) until at most per_liquid x
 // liquid_in_region remain; per_liquid = 0 keeps all. Returns how many were removed.
 std::size_t enforceElementBudget(VortexParticles& particles, double per_liquid,

@@ -1,4 +1,4 @@
-#include "wake/filament_emission.h"
+#include "synthesis/filament_emission.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <map>
 #include <utility>
 
-#include "wake/filament_sampling.h"
-#include "wake/shed_circulation.h"
-#include "wake/wake_state.h"
+#include "synthesis/filament_sampling.h"
+#include "synthesis/shed_circulation.h"
+#include "synthesis/wake_state.h"
 
 namespace wake {
 

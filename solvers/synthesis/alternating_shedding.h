@@ -14,9 +14,9 @@
 
 #include "core/boundary_particles.h"
 #include "core/neighbour_lists.h"
+#include "synthesis/wake_state.h"
 #include "vortex/filament_set.h"
 #include "vortex/separation_detection.h"
-#include "wake/wake_state.h"
 
 namespace wake {
 
@@ -30,8 +30,8 @@ double crossFlowWidth(const BoundaryParticles& boundary, std::uint16_t body,
 // Resolves the shedding mode's derived parameters once the obstacles are sampled: body_width =
 // D of obstacle 1; nominal_reynolds = rho0 |v0| D / mu (kg/m^3, Pa s); street = (nominal Re >=
 // the onset of shedding); strouhal, where 0, from the cylinder's St(Re) at the nominal Re
-// (wake/strouhal_relation.h); emission_frequency = 2 St |v0| / D; and region_margin = 1.5 D and
-// region_taper = D where they are negative ("derived"). Nothing for the sections mode. Throws
+// (synthesis/strouhal_relation.h); emission_frequency = 2 St |v0| / D; and region_margin = 1.5 D
+// and region_taper = D where they are negative ("derived"). Nothing for the sections mode. Throws
 // std::invalid_argument in the shedding mode without an obstacle.
 void resolveSheddingParameters(WakeParameters& w, const BoundaryParticles& boundary,
                                double rest_density, double dynamic_viscosity);

@@ -1,4 +1,4 @@
-#include "wake/wake_outputs.h"
+#include "synthesis/wake_outputs.h"
 
 #include <cstdint>
 #include <span>

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "core/simulation_state.h"
+#include "synthesis/wake_parameters.h"
 #include "vortex/filament_set.h"
 #include "vortex/vortex_particles.h"
-#include "wake/wake_parameters.h"
 
 namespace wake {
 
@@ -35,7 +35,7 @@ inline WakeState& wakeState(SimulationState& state) {
 // every state one, so a run of any variant has it).
 inline const WakeState& wakeState(const SimulationState& state) {
   if (const WakeState* found = state.components.find<WakeState>()) return *found;
-  throw std::logic_error("the simulation state has no wake component (wake/wake_state.h)");
+  throw std::logic_error("the simulation state has no wake component (synthesis/wake_state.h)");
 }
 
 }  // namespace wake

@@ -1,4 +1,4 @@
-#include "runner/json_reader.h"
+#include "scene/json_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <utility>
 
-#include "runner/scene_error.h"
+#include "scene/scene_error.h"
 
 namespace wake {
 namespace {

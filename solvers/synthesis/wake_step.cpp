@@ -1,10 +1,10 @@
-#include "wake/wake_step.h"
+#include "synthesis/wake_step.h"
 
 #include <cmath>
 
-#include "wake/induced_velocity_superposition.h"
-#include "wake/wake_region.h"
-#include "wake/wake_state.h"
+#include "synthesis/induced_velocity_superposition.h"
+#include "synthesis/wake_region.h"
+#include "synthesis/wake_state.h"
 
 namespace wake {
 

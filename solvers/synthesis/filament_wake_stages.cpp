@@ -1,20 +1,20 @@
-#include "wake/filament_wake_stages.h"
+#include "synthesis/filament_wake_stages.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/simulation_state.h"
+#include "synthesis/alternating_shedding.h"
+#include "synthesis/filament_emission.h"
+#include "synthesis/grid_interpolated_field.h"
+#include "synthesis/induced_velocity_superposition.h"
+#include "synthesis/liquid_velocity_sampling.h"
+#include "synthesis/solid_constraint.h"
+#include "synthesis/wake_region.h"
+#include "synthesis/wake_state.h"
+#include "synthesis/wake_step.h"
 #include "vortex/biot_savart.h"
 #include "vortex/filament_images.h"
-#include "wake/alternating_shedding.h"
-#include "wake/filament_emission.h"
-#include "wake/grid_interpolated_field.h"
-#include "wake/induced_velocity_superposition.h"
-#include "wake/liquid_velocity_sampling.h"
-#include "wake/solid_constraint.h"
-#include "wake/wake_region.h"
-#include "wake/wake_state.h"
-#include "wake/wake_step.h"
 
 namespace wake {
 

@@ -21,11 +21,11 @@ struct WakeParameters {
   //    off the body's shoulder on that side (in the separated shear layer), with the whole
   //    circulation the shear layer sheds in half a period, U_e^2 / (2 f). Lines are mirrored in
   //    the floor and the free surface (no flow through either) and move with the SPH velocity
-  //    plus the induced velocity of all lines and their images (wake/alternating_shedding.h).
+  //    plus the induced velocity of all lines and their images (synthesis/alternating_shedding.h).
   enum class Emission { kSections, kShedding };
   Emission emission = Emission::kSections;
   // St of the shedding mode. 0: derived at build time from the nominal Reynolds number by the
-  // circular cylinder's St(Re) (wake/strouhal_relation.h); > 0: the scene's wake.strouhal.
+  // circular cylinder's St(Re) (synthesis/strouhal_relation.h); > 0: the scene's wake.strouhal.
   double strouhal = 0.0;
   // D, m: the first obstacle's width across v0 (horizontal), measured on its boundary particles
   // at build time; 0 until then. Sets f_s and the shedding mode's derived lengths.
@@ -39,7 +39,7 @@ struct WakeParameters {
   // implies, not what the coarse liquid's local Re_i happens to reach.
   bool street = true;
   // Shedding mode: core radius of a shed line, as a fraction of D, at least 2 core_radius (h by
-  // default; wake/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A
+  // default; synthesis/alternating_shedding.h shedCoreRadius: the SPH cancels a thinner core). A
   // street's vortices are of order D / 4 across a few diameters behind the body.
   double shed_core_ratio = 0.25;
   // Shedding mode: a line moves as a column, every node with the mean SPH velocity of the
@@ -138,7 +138,7 @@ struct WakeParameters {
 
   // Where u' is evaluated: 0 = at every liquid particle in Cv (direct); > 0 = on a lattice of
   // this spacing (m) over the liquid in Cv, interpolated trilinearly
-  // (wake/grid_interpolated_field.h).
+  // (synthesis/grid_interpolated_field.h).
   double evaluation_spacing = 0.0;
   // u' is evaluated every this many steps (and at every emission event); in between, each liquid
   // particle in Cv keeps the u' it was given (Lagrangian), particles entering Cv get none until

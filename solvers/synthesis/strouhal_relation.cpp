@@ -1,4 +1,4 @@
-#include "wake/strouhal_relation.h"
+#include "synthesis/strouhal_relation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "wake/liquid_velocity_sampling.h"
+#include "synthesis/liquid_velocity_sampling.h"
 
 #include <stdexcept>
 

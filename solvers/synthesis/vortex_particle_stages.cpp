@@ -1,4 +1,4 @@
-#include "wake/vortex_particle_stages.h"
+#include "synthesis/vortex_particle_stages.h"
 
 #include <algorithm>
 
@@ -6,17 +6,17 @@
 #include <limits>
 #include <map>
 
+#include "synthesis/filament_emission.h"
+#include "synthesis/grid_interpolated_field.h"
+#include "synthesis/induced_velocity_superposition.h"
+#include "synthesis/liquid_velocity_sampling.h"
+#include "synthesis/shed_circulation.h"
+#include "synthesis/solid_constraint.h"
+#include "synthesis/wake_state.h"
+#include "synthesis/wake_step.h"
 #include "vortex/velocity_gradient.h"
 #include "vortex/vortex_particle_dynamics.h"
 #include "vortex/vortex_particle_method.h"
-#include "wake/filament_emission.h"
-#include "wake/grid_interpolated_field.h"
-#include "wake/induced_velocity_superposition.h"
-#include "wake/liquid_velocity_sampling.h"
-#include "wake/shed_circulation.h"
-#include "wake/solid_constraint.h"
-#include "wake/wake_state.h"
-#include "wake/wake_step.h"
 
 namespace wake {
 

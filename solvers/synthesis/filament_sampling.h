@@ -16,7 +16,7 @@
 #include "core/neighbour_lists.h"
 #include "core/neighbour_search.h"
 #include "core/vec3.h"
-#include "wake/wake_parameters.h"
+#include "synthesis/wake_parameters.h"
 
 namespace wake {
 

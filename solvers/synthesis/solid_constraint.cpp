@@ -1,4 +1,4 @@
-#include "wake/solid_constraint.h"
+#include "synthesis/solid_constraint.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,9 +8,9 @@
 #include <limits>
 #include <sstream>
 
-#include "runner/json_reader.h"
-#include "runner/scene_config.h"
-#include "runner/scene_error.h"
+#include "scene/json_reader.h"
+#include "scene/scene_config.h"
+#include "scene/scene_error.h"
 
 namespace wake {
 namespace {

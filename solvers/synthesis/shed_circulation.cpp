@@ -1,4 +1,4 @@
-#include "wake/shed_circulation.h"
+#include "synthesis/shed_circulation.h"
 
 #include <numbers>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "wake/wake_region.h"
+#include "synthesis/wake_region.h"
 
 #include <algorithm>
 #include <limits>

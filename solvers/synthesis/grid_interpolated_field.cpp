@@ -1,4 +1,4 @@
-#include "wake/grid_interpolated_field.h"
+#include "synthesis/grid_interpolated_field.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
-#include "wake/induced_velocity_superposition.h"
+#include "synthesis/induced_velocity_superposition.h"
 
 #include <algorithm>
 
-#include "wake/wake_region.h"
+#include "synthesis/wake_region.h"
 
 namespace wake {
 

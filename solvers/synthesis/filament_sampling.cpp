@@ -1,4 +1,4 @@
-#include "wake/filament_sampling.h"
+#include "synthesis/filament_sampling.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "core/scene_section.h"
-#include "wake/wake_parameters.h"
+#include "synthesis/wake_parameters.h"
 
 namespace wake {
 

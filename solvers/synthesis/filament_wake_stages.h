@@ -8,14 +8,14 @@
 //    velocity (plus self-induction if enabled); filaments whose centroid leaves Cv, or with no
 //    node in liquid, are removed.
 // The filaments and the emission clock live in the state's WakeState component
-// (wake/wake_state.h), where the output and the checkpoint read them.
+// (synthesis/wake_state.h), where the output and the checkpoint read them.
 #pragma once
 
 #include <memory>
 #include <vector>
 
-#include "wake/wake_state.h"
-#include "wake/wake_step.h"
+#include "synthesis/wake_state.h"
+#include "synthesis/wake_step.h"
 
 namespace wake {
 
