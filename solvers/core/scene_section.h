@@ -214,9 +214,6 @@ class SectionDeclaration {
     if (derive_) derive_(p, values, scene);
     return p;
   }
-  P build(const SectionValues& values, const SphParameters& sph) const {
-    return build(values, SectionContext{sph, sph.spacing, {}});
-  }
 
   // Throws std::invalid_argument naming the section, the key and its range when a number of `p`
   // is outside its declared range: for stages built from a struct that no scene file checked.
